@@ -10,13 +10,17 @@ motion solver, postProcessing/swimmerMotion/*/body.dat (restarted segments
 joined): the fluid force on the fin along the swimming direction -x, so
 thrust > 0. The thrust T of a case is the mean of that force over its last
 --average full periods (default 1); also its pressure and viscous parts and
-the change of the period mean over the last period.
+the change of the period mean over the last period. The hull's force, from
+the forces function object postProcessing/forcesHull/*/force.dat, gives the
+hull's drag D (its force along +x, so the hull pushes back with -D) and the
+net force of the held robot along -x, N = T - D, what a load cell measures.
 
 With several cases, per (f, Lf/lambda) with at least one case, the fit of
 
     T = 1/2 Cx rho Ae (V - U)|V - U|,   Ae = 2 Lf Hf sin(thetaMax),  V = f lambda
 
-by least squares in T (Cx = sum(T g)/sum(g^2), g = 1/2 rho Ae (V-U)|V-U|),
+by least squares in the fin's thrust T (Cx = sum(T g)/sum(g^2),
+g = 1/2 rho Ae (V-U)|V-U|); the net force N is reported beside it,
 and the log-log slope of T against V - U over the cases with V > U and
 T > 0 (2 for the law; needs two such cases).
 
@@ -73,6 +77,30 @@ def read_history(case):
     return rows
 
 
+def read_patch_force(case, name):
+    """Rows of (time, force along -x, its pressure and viscous parts) from
+    the forces function object 'name' (v1912 force.dat: time, then the
+    total, pressure and viscous vectors in brackets), segments joined."""
+    paths = glob.glob(os.path.join(case, "postProcessing", name, "*",
+                                   "force.dat"))
+    paths.sort(key=lambda p: float(os.path.basename(os.path.dirname(p))))
+    rows = []
+    for path in paths:
+        part = []
+        for line in open(path):
+            if line.startswith("#"):
+                continue
+            values = line.replace("(", " ").replace(")", " ").split()
+            if len(values) < 10:
+                continue
+            v = list(map(float, values[:10]))
+            part.append({"time": v[0], "F": -v[1], "Fpressure": -v[4],
+                         "Fviscous": -v[7]})
+        if part:
+            rows = [r for r in rows if r["time"] < part[0]["time"]] + part
+    return rows
+
+
 def mean_over(rows, key, t0, t1):
     """Time average (trapezoidal) of the samples in [t0, t1]."""
     pairs = [(r["time"], r[key]) for r in rows
@@ -95,7 +123,9 @@ def analyse(case, average):
     r = {"case": os.path.basename(os.path.abspath(case)), "f": f,
          "waves": waves, "U": u, "V": f*FIN_LENGTH/waves, "rows": rows,
          "periods": 0, "T": nan, "Tp": nan, "Tv": nan, "change": nan,
-         "periodMeans": []}
+         "periodMeans": [], "D": nan, "Dp": nan, "Dv": nan, "N": nan,
+         "hullRows": read_patch_force(case, "forcesHull"),
+         "netMeans": []}
     if not rows:
         return r
     n = int(math.floor(rows[-1]["time"]/period + 1e-6))
@@ -107,6 +137,17 @@ def analyse(case, average):
         r["T"] = mean_over(rows, "F", t0, t1)
         r["Tp"] = mean_over(rows, "Fpressure", t0, t1)
         r["Tv"] = mean_over(rows, "Fviscous", t0, t1)
+        hull = r["hullRows"]
+        if hull:
+            # drag: the hull's force along +x
+            r["D"] = -mean_over(hull, "F", t0, t1)
+            r["Dp"] = -mean_over(hull, "Fpressure", t0, t1)
+            r["Dv"] = -mean_over(hull, "Fviscous", t0, t1)
+            r["N"] = r["T"] - r["D"]
+    if r["hullRows"]:
+        r["netMeans"] = [t + mean_over(r["hullRows"], "F", k*period,
+                                       (k + 1)*period)
+                         for k, t in enumerate(r["periodMeans"])]
     if n >= 2 and r["periodMeans"][-1] != 0:
         r["change"] = r["periodMeans"][-1] - r["periodMeans"][-2]
     return r
@@ -161,6 +202,13 @@ def main():
               " viscous %s); last change %s N"
               % (args.average, fmt(c["T"], "%.5g"), fmt(c["Tp"], "%.5g"),
                  fmt(c["Tv"], "%.5g"), fmt(c["change"], "%+.3g")))
+        print("  hull drag D = %s N (pressure %s, viscous %s); net force of"
+              " the held robot along -x N = T - D = %s N"
+              % (fmt(c["D"], "%.5g"), fmt(c["Dp"], "%.5g"),
+                 fmt(c["Dv"], "%.5g"), fmt(c["N"], "%.5g")))
+        if c["netMeans"]:
+            print("  period means of the net force [N]: " + " ".join(
+                "%.5f" % t for t in c["netMeans"]))
 
     groups = {}
     for c in cases:
@@ -182,15 +230,19 @@ def main():
                       "# T thrust (mean over the last %d periods) [N], its"
                       " pressure and viscous parts Tp Tv [N], change of the\n"
                       "# period mean over the last period [N], periods run;"
+                      " the hull's drag D and its pressure and viscous\n"
+                      "# parts Dp Dv [N], the net force N = T - D [N];"
                       " Ae = %.6g m^2, rho = %g kg/m^3\n"
                       % (args.average, SWEPT_AREA, RHO))
-            out.write("# f Lf/lambda U V V-U T Tp Tv change periods\n")
+            out.write("# f Lf/lambda U V V-U T Tp Tv change periods"
+                      " D Dp Dv N\n")
             for c in cases:
-                out.write("%g %g %g %.6g %.6g %s %s %s %s %d\n" % (
+                out.write("%g %g %g %.6g %.6g %s %s %s %s %d %s %s %s %s\n" % (
                     c["f"], c["waves"], c["U"], c["V"], c["V"] - c["U"],
                     fmt(c["T"], "%.6g"), fmt(c["Tp"], "%.6g"),
                     fmt(c["Tv"], "%.6g"), fmt(c["change"], "%.3g"),
-                    c["periods"]))
+                    c["periods"], fmt(c["D"], "%.6g"), fmt(c["Dp"], "%.6g"),
+                    fmt(c["Dv"], "%.6g"), fmt(c["N"], "%.6g")))
         print("wrote %s" % args.table)
     if args.fit:
         with open(args.fit, "w") as out:
@@ -205,15 +257,17 @@ def main():
     if args.markdown:
         with open(args.markdown, "w") as out:
             out.write("| f [Hz] | Lf/λ | U [m/s] | V [m/s] | V − U [m/s] |"
-                      " T [N] | T_p [N] | T_v [N] | last change [N] |"
-                      " periods |\n|" + "---|"*10 + "\n")
+                      " T fin [N] | T_p [N] | T_v [N] | last change [N] |"
+                      " periods | D hull [N] | N = T − D [N] |\n|"
+                      + "---|"*12 + "\n")
             for c in cases:
                 out.write("| %g | %g | %g | %.4g | %.4g | %s | %s | %s | %s"
-                          " | %d |\n" % (
+                          " | %d | %s | %s |\n" % (
                               c["f"], c["waves"], c["U"], c["V"],
                               c["V"] - c["U"], fmt(c["T"], "%.4g"),
                               fmt(c["Tp"], "%.4g"), fmt(c["Tv"], "%.4g"),
-                              fmt(c["change"], "%+.2g"), c["periods"]))
+                              fmt(c["change"], "%+.2g"), c["periods"],
+                              fmt(c["D"], "%.4g"), fmt(c["N"], "%.4g")))
             out.write("\n| f [Hz] | Lf/λ | C_x | log-log slope | cases |\n"
                       "|---|---|---|---|---|\n")
             for (f, w), (cx, slope, n, nlog) in sorted(fits.items()):
@@ -227,12 +281,27 @@ def main():
             c = cases[0]
             ax.plot([r["time"]*c["f"] for r in c["rows"]],
                     [r["F"] for r in c["rows"]], "k-", lw=0.8,
-                    label="net force along -x")
+                    label="fin: force along -x (thrust)")
             for k, t in enumerate(c["periodMeans"]):
                 ax.plot([k, k + 1], [t, t], "C3-", lw=2,
-                        label="period mean" if k == 0 else None)
+                        label="fin: period mean" if k == 0 else None)
+            hull = c["hullRows"]
+            if hull:
+                ax.plot([r["time"]*c["f"] for r in hull],
+                        [r["F"] for r in hull], "C0-", lw=0.8,
+                        label="hull: force along -x (−drag)")
+                for k, t in enumerate(c["netMeans"]):
+                    ax.plot([k, k + 1], [t, t], "C2-", lw=2,
+                            label="net (fin + hull): period mean"
+                            if k == 0 else None)
+                # the impulsive start (uniform flow on a no-slip hull)
+                # gives a spike in the first steps: left off the scale
+                late = [r["F"] for rr in (c["rows"], hull) for r in rr
+                        if r["time"]*c["f"] >= 0.1]
+                lo, hi = min(late + [0]), max(late)
+                ax.set_ylim(lo - 0.1*(hi - lo), hi + 0.1*(hi - lo))
             ax.set_xlabel("t f")
-            ax.set_ylabel("thrust [N]")
+            ax.set_ylabel("force along −x [N]")
             ax.set_title("ribbonFin tethered: f = %g Hz, Lf/λ = %g, U = %g m/s"
                          % (c["f"], c["waves"], c["U"]))
         else:
@@ -246,10 +315,14 @@ def main():
                     xs = [lo + (hi - lo)*i/100 for i in range(101)]
                     ax.plot(xs, [cx*law(x) for x in xs], "-", color="C%d" % k,
                             lw=1, label="law, fitted Cx = %.3f" % cx)
+                n = [c["N"] for c in group]
+                if any(v == v for v in n):
+                    ax.plot(d, n, "s", mfc="none", color="C%d" % k,
+                            label="net force N = T − D (with the hull)")
             ax.axhline(0, color="0.6", lw=0.6)
             ax.axvline(0, color="0.6", lw=0.6)
             ax.set_xlabel("V − U [m/s]")
-            ax.set_ylabel("cycle-mean thrust T [N]")
+            ax.set_ylabel("cycle-mean fin thrust T [N]")
             ax.set_title("ribbonFin tethered: T = ½ Cx ρ Ae (V−U)|V−U|")
         ax.legend(fontsize="small")
         ax.grid(True, lw=0.3)
