@@ -9,6 +9,13 @@ the swimming direction -x, > 0 forwards; restarted segments joined) and
 swimEstimate's postProcessing/swimEstimate/surgeTransient.csv and
 ribbonFinSummary.csv; prints the period means of the speed and the model's
 speed at the same times, the model's steady speed and slip; plots both.
+The body's force in body.dat is the fluid force on fin and hull (the
+robot's bodyPatches); the split comes from the forces function objects,
+postProcessing/forcesFin/*/force.dat and forcesHull/*/force.dat: per period
+the fin's thrust and the hull's drag, and against them swimEstimate's
+laws at the period's mean speed: the thrust law 1/2 Cx rho Ae (V-U)|V-U|
+and the hull drag 1/2 rho CD Ap U|U| (the model's Cx, CD and Ap), with the
+hull drag coefficient the CFD gives, D / (1/2 rho Ap <U>^2).
 
 Usage:
     ribbonFinSpeed.py [--case DIR] [--plot speed.png]
@@ -17,6 +24,7 @@ Usage:
 import argparse
 import csv
 import glob
+import math
 import os
 import re
 
@@ -26,6 +34,31 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 COLUMNS = ("time", "position", "speed", "acceleration", "Fpressure",
            "Fviscous", "F", "couplingIterations", "couplingResidual")
+
+
+def read_patch_force(case, name):
+    """(time, force along -x) rows of the forces function object 'name'
+    (v1912 force.dat: time, then total, pressure, viscous vectors)."""
+    paths = sorted(glob.glob(os.path.join(case, "postProcessing", name, "*",
+                                          "force.dat")),
+                   key=lambda p: float(os.path.basename(os.path.dirname(p))))
+    rows = []
+    for path in paths:
+        part = []
+        for line in open(path):
+            v = line.replace("(", " ").replace(")", " ").split()
+            if line.startswith("#") or len(v) < 10:
+                continue
+            part.append((float(v[0]), -float(v[1])))
+        if part:
+            rows = [r for r in rows if r[0] < part[0][0]] + part
+    return rows
+
+
+def period_mean(rows, t0, t1):
+    """Mean of the (time, value) samples in (t0, t1]."""
+    sel = [v for t, v in rows if t0 + 1e-9 < t <= t1 + 1e-9]
+    return sum(sel)/len(sel) if sel else float("nan")
 
 
 def value(path, key):
@@ -65,22 +98,53 @@ def main():
         return um[-1]
 
     T = 1/f
+    dictPath = os.path.join(args.case, "system", "swimEstimateDict")
+    rho = value(dictPath, "rho")
+    cx = value(dictPath, "Cx")
+    cd = value(dictPath, "hullDragCoefficient")
+    ap = value(dictPath, "hullFrontalArea")
+    lf = value(dictPath, "finLength")
+    hf = value(dictPath, "finHeight")
+    theta = math.radians(value(dictPath, "thetaMax"))
+    waves = value(os.path.join(args.case, "constant", "caseSettings"),
+                  "finWaves")
+    ae = 2*lf*hf*math.sin(theta)
+    V = f*lf/waves
+    fin = read_patch_force(args.case, "forcesFin")
+    hull = read_patch_force(args.case, "forcesHull")
     print("ribbonFinSpeed.py: %d steps, t = %g s, travelled %.4f m"
           % (len(rows), rows[-1]["time"], rows[-1]["position"]))
-    print("  period  <U> CFD [m/s]  model U(end of period) [m/s]")
+    print("  period  <U> CFD [m/s]  model U(end of period) [m/s]"
+          "  <T fin> CFD [N]  model T(<U>) [N]  <D hull> CFD [N]"
+          "  model D(<U>) [N]  CFD CD")
     k = 0
+    speed = [(r["time"], r["speed"]) for r in rows]
     while (k + 1)*T <= rows[-1]["time"] + 1e-9:
-        sel = [r["speed"] for r in rows if k*T < r["time"] <= (k + 1)*T + 1e-9]
-        print("  %6d  %13.5f  %12.5f" % (k, sum(sel)/len(sel),
-                                         model_at((k + 1)*T)))
+        u = period_mean(speed, k*T, (k + 1)*T)
+        tf = period_mean(fin, k*T, (k + 1)*T) if fin else float("nan")
+        dh = -period_mean(hull, k*T, (k + 1)*T) if hull else float("nan")
+        tmodel = 0.5*cx*rho*ae*(V - u)*abs(V - u)
+        dmodel = 0.5*rho*cd*ap*u*abs(u)
+        cdCfd = dh/(0.5*rho*ap*u*u) if u > 0 else float("nan")
+        print("  %6d  %13.5f  %12.5f  %15.5f  %16.5f  %16.5f  %16.5f  %6.3f"
+              % (k, u, model_at((k + 1)*T), tf, tmodel, dh, dmodel, cdCfd))
         k += 1
+    last = rows[-1]
+    if fin and hull:
+        print("  t = %g s: U = %.5f m/s, a = %.5f m/s^2; fluid force on the"
+              " robot %.5f N = fin %.5f N + hull %.5f N; m a / F = %.4f"
+              % (last["time"], last["speed"], last["acceleration"], last["F"],
+                 fin[-1][1], hull[-1][1],
+                 value(os.path.join(args.case, "constant", "dynamicMeshDict"),
+                       "mass")*last["acceleration"]/last["F"]
+                 if last["F"] else float("nan")))
     print("  model (Cx = its ribbonFin section's): steady speed %.4f m/s, slip"
           " U/V %.3f, St %.3f" % (summary["steadySpeed"],
                                   summary["steadySlip"],
                                   summary["steadyStrouhal"]))
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.plot([r["time"] for r in rows], [r["speed"] for r in rows], "k-",
-            lw=0.8, label="CFD (fin + hull drag)")
+            lw=0.8, label="CFD (fin and hull in the flow)")
     tend = rows[-1]["time"]
     ax.plot([t for t in tm if t <= 1.5*tend], [u for t, u in zip(tm, um)
                                                 if t <= 1.5*tend],
