@@ -318,7 +318,8 @@ def main():
                 n = [c["N"] for c in group]
                 if any(v == v for v in n):
                     ax.plot(d, n, "s", mfc="none", color="C%d" % k,
-                            label="net force N = T − D (with the hull)")
+                            label="open squares: net force N = T − D"
+                            " (fin + hull)" if k == 0 else None)
             ax.axhline(0, color="0.6", lw=0.6)
             ax.axvline(0, color="0.6", lw=0.6)
             ax.set_xlabel("V − U [m/s]")
