@@ -194,6 +194,7 @@ Foam::swimmerMotion::swimmerMotion
     bodyFile_(),
     planeNormal_(Zero),
     inversionCheck_(),
+    containmentCheck_(),
     points_(mesh.points())
 {
     if (points0_.size() != mesh.nPoints())
@@ -242,6 +243,13 @@ Foam::swimmerMotion::swimmerMotion
         (
             new cellInversionCheck(mesh, isChecked.sortedToc())
         );
+        containmentCheck_ = oversetContainmentCheck::New(mesh, cells);
+        if (containmentCheck_)
+        {
+            Info<< typeName << ": the moved block must stay inside the"
+                << " background's bounding box "
+                << containmentCheck_->background() << endl;
+        }
     }
 
     Info<< typeName << ": moving " << returnReduce(zonePoints_.size(), sumOp<label>())
@@ -324,6 +332,10 @@ void Foam::swimmerMotion::solve()
     if (inversionCheck_)
     {
         inversionCheck_->check(points_, typeName);
+    }
+    if (containmentCheck_)
+    {
+        containmentCheck_->check(points_, typeName);
     }
 
     if (body_->hasState())

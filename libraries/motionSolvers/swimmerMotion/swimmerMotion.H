@@ -51,7 +51,9 @@ Usage
         cellZone        movingZone;     // the overset block
         bodyPatches     (foil);         // the swimmer's wall patches
         extent          none;           // none | distance, see deformationExtent
-        checkCells      true;           // inversion check (default true)
+        checkCells      true;           // inversion check (default true);
+                                        // an overset block is also checked
+                                        // to stay inside its background
 
         rhoInf          1000;           // fluid density [kg/m^3]; required
                                         // for surge, else default 1
@@ -83,6 +85,7 @@ SourceFiles
 #include "swimmerKinematics.H"
 #include "deformationExtent.H"
 #include "cellInversionCheck.H"
+#include "oversetContainmentCheck.H"
 #include "bodyMotion.H"
 #include "swimForces.H"
 #include "OFstream.H"
@@ -139,6 +142,10 @@ class swimmerMotion
 
         //- Inversion check of the cells with moved points (empty: off)
         autoPtr<cellInversionCheck> inversionCheck_;
+
+        //- Check that an overset block stays inside its background (empty
+        //- when the moved cells are not a separate mesh component)
+        autoPtr<oversetContainmentCheck> containmentCheck_;
 
         //- Points at the last solve
         pointField points_;
