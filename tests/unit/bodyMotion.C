@@ -17,16 +17,10 @@ Description
 
 using namespace Foam;
 
+using swimTest::body;
+
 namespace
 {
-
-autoPtr<bodyMotion> body(const std::string& text)
-{
-    return bodyMotion::New
-    (
-        swimTest::dict(text), vector(-1, 0, 0), swimTest::runTime()
-    );
-}
 
 //- A force F along the bodies' swimming direction (-1 0 0)
 vector along(const scalar F)

@@ -20,16 +20,10 @@ Description
 
 using namespace Foam;
 
+using swimTest::body;
+
 namespace
 {
-
-autoPtr<bodyMotion> body(const std::string& text)
-{
-    return bodyMotion::New
-    (
-        swimTest::dict(text), vector(-1, 0, 0), swimTest::runTime()
-    );
-}
 
 const std::string rigid =
     "mass 2; centreOfMass (0.5 0.1 0); momentOfInertia (0.2 0.3 0.4);"

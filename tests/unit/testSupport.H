@@ -4,14 +4,15 @@
   License: GPL-3.0-or-later (see LICENSE)
 
 Description
-    Helpers shared by the unit tests: dictionaries from text, model
-    construction, a central finite-difference velocity, a time database.
+    Helpers shared by the unit tests: dictionaries from text, model and
+    body construction, a central finite-difference velocity, a time database.
 \*---------------------------------------------------------------------------*/
 
 #ifndef swimTestSupport_H
 #define swimTestSupport_H
 
 #include "swimmerKinematics.H"
+#include "bodyMotion.H"
 #include "IStringStream.H"
 #include "OStringStream.H"
 #include "Time.H"
@@ -58,6 +59,13 @@ inline Foam::Time& runTime()
         time = new Foam::Time(controlDict, "/tmp", "swimUnitTests");
     }
     return *time;
+}
+
+//- Rigid-body motion from the text of a dictionary holding 'body {...}',
+//- swimming along (-1 0 0)
+inline Foam::autoPtr<Foam::bodyMotion> body(const std::string& text)
+{
+    return Foam::bodyMotion::New(dict(text), Foam::vector(-1, 0, 0), runTime());
 }
 
 //- Largest |a - b| over a field
