@@ -1,0 +1,115 @@
+/*---------------------------------------------------------------------------*\
+  swimFoam: bio-inspired swimmer simulation on OpenFOAM
+  Copyright (C) 2026 swimFoam developers
+  License: GPL-3.0-or-later (see LICENSE)
+
+Class
+    Foam::donorCandidate
+
+Description
+    One zone's donor cell for an overset acceptor, and the rule that chooses
+    among candidates by geometry alone.
+
+    The rule: the finer donor wins (cell volume smaller by more than the
+    relative volumeTolerance), then the nearer (distance from the acceptor
+    centre to the donor centre shorter by more than distanceTolerance times
+    the larger distance), then the lexicographically smaller donor centre.
+    Nothing in it depends on cell numbering or on the decomposition, so a
+    serial and a decomposed run choose the same donors. The candidate also
+    records where the donor lives (processor, local cell) to build the
+    stencil there.
+
+    combineOp picks the better of two candidates; it reduces the per-
+    processor candidates of every acceptor (Pstream::listCombineGather).
+
+SourceFiles
+    donorCandidate.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef donorCandidate_H
+#define donorCandidate_H
+
+#include "point.H"
+#include "label.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class Istream;
+class Ostream;
+
+class donorCandidate
+{
+public:
+
+    // Public data
+
+        //- Donor zone (-1: no candidate)
+        label zone = -1;
+
+        //- Processor holding the donor cell
+        label proc = -1;
+
+        //- Donor cell on that processor
+        label cell = -1;
+
+        //- Donor cell volume
+        scalar volume = 0;
+
+        //- Distance from the acceptor centre to the donor centre
+        scalar distance = 0;
+
+        //- Donor cell centre
+        point centre = Zero;
+
+
+    // Static data
+
+        static constexpr scalar volumeTolerance = 1e-6;
+        static constexpr scalar distanceTolerance = 1e-8;
+
+
+    // Member Functions
+
+        bool valid() const
+        {
+            return zone >= 0;
+        }
+
+        //- Is a preferred over b? (an invalid candidate loses)
+        static bool better(const donorCandidate& a, const donorCandidate& b);
+
+        //- Keep the better of two candidates in x
+        struct combineOp
+        {
+            void operator()(donorCandidate& x, const donorCandidate& y) const
+            {
+                if (better(y, x))
+                {
+                    x = y;
+                }
+            }
+        };
+
+        bool operator==(const donorCandidate& b) const;
+        bool operator!=(const donorCandidate& b) const
+        {
+            return !operator==(b);
+        }
+};
+
+
+Istream& operator>>(Istream&, donorCandidate&);
+Ostream& operator<<(Ostream&, const donorCandidate&);
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,1189 @@
+/*---------------------------------------------------------------------------*\
+  swimFoam: bio-inspired swimmer simulation on OpenFOAM
+  Copyright (C) 2026 swimFoam developers
+  License: GPL-3.0-or-later (see LICENSE)
+\*---------------------------------------------------------------------------*/
+
+#include "swimOversetStencil.H"
+#include "addToRunTimeSelectionTable.H"
+#include "oversetPolyPatch.H"
+#include "wallPolyPatch.H"
+#include "processorPolyPatch.H"
+#include "syncTools.H"
+#include "PstreamBuffers.H"
+#include <ctime>
+#include "OFstream.H"
+#include "OSspecific.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(swimOversetStencil, 0);
+    addToRunTimeSelectionTable(cellCellStencil, swimOversetStencil, mesh);
+}
+
+namespace
+{
+    // Relative tolerance of the point-in-cell test (of the cell's size):
+    // far above round-off, far below any geometric feature
+    constexpr Foam::scalar containTolerance = 1e-9;
+
+    // Longest walk before a search from scratch
+    constexpr Foam::label maxWalk = 200;
+
+    // Sort a stencil by its centres (tolerant lexicographic order) so every
+    // decomposition sums the weights in the same order
+    void sortStencil(Foam::labelList& ids, Foam::pointList& pts)
+    {
+        using namespace Foam;
+        labelList order(identity(ids.size()));
+        scalar scale = 0;
+        for (const point& p : pts)
+        {
+            scale = max(scale, mag(p));
+        }
+        const scalar tol = donorCandidate::distanceTolerance*scale;
+        std::stable_sort
+        (
+            order.begin(), order.end(),
+            [&](label a, label b)
+            {
+                for (direction d = 0; d < 3; ++d)
+                {
+                    if (mag(pts[a][d] - pts[b][d]) > tol)
+                    {
+                        return pts[a][d] < pts[b][d];
+                    }
+                }
+                return false;
+            }
+        );
+        ids = labelList(UIndirectList<label>(ids, order));
+        pts = pointList(UIndirectList<point>(pts, order));
+    }
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::swimOversetStencil::readZones()
+{
+    const labelList& zoneID = this->zoneID();
+
+    label maxZone = -1;
+    forAll(zoneID, celli)
+    {
+        if (zoneID[celli] < 0)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "The cell field zoneID has the negative value "
+                << zoneID[celli] << " at cell " << celli << " ("
+                << mesh_.cellCentres()[celli] << "): zones are numbered"
+                << " 0, 1, ... (0 the background)." << exit(FatalIOError);
+        }
+        maxZone = max(maxZone, zoneID[celli]);
+    }
+    nZones_ = returnReduce(maxZone, maxOp<label>()) + 1;
+
+    labelList nCells(nZones_, Zero);
+    forAll(zoneID, celli)
+    {
+        ++nCells[zoneID[celli]];
+    }
+    zoneCells_.setSize(nZones_);
+    forAll(zoneCells_, zonei)
+    {
+        zoneCells_[zonei].setSize(nCells[zonei]);
+    }
+    nCells = Zero;
+    forAll(zoneID, celli)
+    {
+        const label z = zoneID[celli];
+        zoneCells_[z][nCells[z]++] = celli;
+    }
+    Pstream::listCombineGather(nCells, plusEqOp<label>());
+    Pstream::listCombineScatter(nCells);
+    forAll(nCells, zonei)
+    {
+        if (nCells[zonei] == 0)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Zone " << zonei << " of " << nZones_ << " has no cells:"
+                << " the cell field zoneID must number the mesh zones"
+                << " 0 to " << nZones_ - 1 << " without gaps."
+                << exit(FatalIOError);
+        }
+    }
+    if (nZones_ < 2)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "The cell field zoneID has a single zone: an overset mesh"
+            << " needs a background (0) and at least one block."
+            << exit(FatalIOError);
+    }
+
+    // Points of each zone (a point belongs to one zone: zones share none)
+    zonePoints_.setSize(nZones_);
+    forAll(zoneCells_, zonei)
+    {
+        DynamicList<label> pts;
+        bitSet seen(mesh_.nPoints());
+        for (const label celli : zoneCells_[zonei])
+        {
+            for (const label pointi : mesh_.cellPoints()[celli])
+            {
+                if (seen.set(pointi))
+                {
+                    pts.append(pointi);
+                }
+            }
+        }
+        zonePoints_[zonei].transfer(pts);
+    }
+}
+
+
+void Foam::swimOversetStencil::findBodyPatches()
+{
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    const labelList& zoneID = this->zoneID();
+
+    if (holeCuttingPatchNames_.size())
+    {
+        // Every name must match a patch
+        for (const wordRe& name : holeCuttingPatchNames_)
+        {
+            if (pbm.indices(name).empty())
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "holeCuttingPatches: no patch matches '" << name
+                    << "'; the mesh's patches are " << pbm.names()
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    DynamicList<label> patches, zones;
+    forAll(pbm, patchi)
+    {
+        const polyPatch& pp = pbm[patchi];
+        if (pp.coupled())
+        {
+            continue;
+        }
+        const bool listed = holeCuttingPatchNames_.size()
+         && holeCuttingPatchNames_.match(pp.name());
+        if (holeCuttingPatchNames_.size() && !listed)
+        {
+            continue;
+        }
+        if (!listed && !isA<wallPolyPatch>(pp))
+        {
+            continue;
+        }
+
+        // The patch's zone: the same for all its faces
+        label zone = -1;
+        bool mixed = false;
+        for (const label celli : pp.faceCells())
+        {
+            if (zone >= 0 && zoneID[celli] != zone)
+            {
+                mixed = true;
+            }
+            zone = max(zone, zoneID[celli]);
+        }
+        const label zoneMax = returnReduce(zone, maxOp<label>());
+        label zoneMin = returnReduce(zone < 0 ? labelMax : zone, minOp<label>());
+        if (returnReduce(mixed, orOp<bool>()) || (zoneMax >= 0 && zoneMin != zoneMax))
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Patch " << pp.name() << " has faces in more than one"
+                << " zone: a body patch must belong to one zone."
+                << exit(FatalIOError);
+        }
+        if (zoneMax < 0)
+        {
+            continue;
+        }
+
+        // A body has the fluid outside: its face normals (out of the fluid)
+        // point into it and the enclosed signed volume is negative; a
+        // domain's outer wall has the opposite sign
+        scalar volume = 0;
+        forAll(pp, i)
+        {
+            volume += pp.faceCentres()[i] & pp.faceAreas()[i];
+        }
+        reduce(volume, sumOp<scalar>());
+        if (!listed && volume >= 0)
+        {
+            continue;
+        }
+        patches.append(patchi);
+        zones.append(zoneMax);
+        if (log_)
+        {
+            Info<< "swimOverset: patch " << pp.name() << " (zone " << zoneMax
+                << ") cuts holes in the other zones" << endl;
+        }
+    }
+    bodyPatches_.transfer(patches);
+    bodyPatchZone_.transfer(zones);
+}
+
+
+void Foam::swimOversetStencil::findOversetPatches()
+{
+    DynamicList<label> patches;
+    forAll(mesh_.boundaryMesh(), patchi)
+    {
+        if (isA<oversetPolyPatch>(mesh_.boundaryMesh()[patchi]))
+        {
+            patches.append(patchi);
+        }
+    }
+    oversetPatches_.transfer(patches);
+}
+
+
+Foam::PtrList<Foam::closedSurfaceInside>
+Foam::swimOversetStencil::bodySurfaces() const
+{
+    const pointField& points = mesh_.points();
+    const faceList& faces = mesh_.faces();
+
+    // Triangles (fan round the face centre) of the local faces per zone
+    List<List<pointField>> tris(nZones_);
+    forAll(tris, zonei)
+    {
+        tris[zonei].setSize(Pstream::nProcs());
+    }
+    List<DynamicList<point>> local(nZones_);
+    forAll(bodyPatches_, i)
+    {
+        const polyPatch& pp = mesh_.boundaryMesh()[bodyPatches_[i]];
+        DynamicList<point>& tri = local[bodyPatchZone_[i]];
+        forAll(pp, facei)
+        {
+            const face& f = faces[pp.start() + facei];
+            const point& c = pp.faceCentres()[facei];
+            forAll(f, k)
+            {
+                tri.append(points[f[k]]);
+                tri.append(points[f.nextLabel(k)]);
+                tri.append(c);
+            }
+        }
+    }
+    forAll(tris, zonei)
+    {
+        tris[zonei][Pstream::myProcNo()] = local[zonei];
+        Pstream::gatherList(tris[zonei]);
+        Pstream::scatterList(tris[zonei]);
+    }
+
+    PtrList<closedSurfaceInside> surfaces(nZones_);
+    forAll(tris, zonei)
+    {
+        const pointField all(ListListOps::combine<pointField>
+        (
+            tris[zonei], accessOp<pointField>()
+        ));
+        if (all.size())
+        {
+            surfaces.set(zonei, new closedSurfaceInside(all, emptyDir_));
+        }
+    }
+    return surfaces;
+}
+
+
+void Foam::swimOversetStencil::cutHoles
+(
+    const PtrList<closedSurfaceInside>& surfaces
+)
+{
+    const labelList& zoneID = this->zoneID();
+    const pointField& C = mesh_.cellCentres();
+
+    cellTypes_.setSize(mesh_.nCells());
+    cellTypes_ = CALCULATED;
+    forAll(surfaces, bodyZone)
+    {
+        if (!surfaces.set(bodyZone))
+        {
+            continue;
+        }
+        const closedSurfaceInside& surf = surfaces[bodyZone];
+        forAll(C, celli)
+        {
+            if
+            (
+                zoneID[celli] != bodyZone
+             && surf.bounds().contains(C[celli])
+             && surf.inside(C[celli])
+            )
+            {
+                cellTypes_[celli] = HOLE;
+            }
+        }
+    }
+}
+
+
+void Foam::swimOversetStencil::addLayers()
+{
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
+    const label nInternal = mesh_.nInternalFaces();
+
+    // Layer 1 seeds: cells along overset patches
+    labelList layer(mesh_.nCells(), -1);
+    for (const label patchi : oversetPatches_)
+    {
+        for (const label celli : mesh_.boundaryMesh()[patchi].faceCells())
+        {
+            if (cellTypes_[celli] != HOLE)
+            {
+                cellTypes_[celli] = INTERPOLATED;
+                layer[celli] = 1;
+            }
+        }
+    }
+
+    // Each layer: the non-hole face neighbours of the previous one (holes
+    // are layer 0), through processor faces too
+    forAll(cellTypes_, celli)
+    {
+        if (cellTypes_[celli] == HOLE)
+        {
+            layer[celli] = 0;
+        }
+    }
+    for (label l = 1; l <= nLayers_; ++l)
+    {
+        labelList nbrLayer;
+        syncTools::swapBoundaryCellList(mesh_, layer, nbrLayer);
+
+        labelList next(layer);
+        auto grow = [&](const label celli, const label from)
+        {
+            if (from == l - 1 && layer[celli] < 0)
+            {
+                next[celli] = l;
+                cellTypes_[celli] = INTERPOLATED;
+            }
+        };
+        for (label facei = 0; facei < nInternal; ++facei)
+        {
+            grow(own[facei], layer[nei[facei]]);
+            grow(nei[facei], layer[own[facei]]);
+        }
+        for (label facei = nInternal; facei < mesh_.nFaces(); ++facei)
+        {
+            const label bFacei = facei - nInternal;
+            const label patchi = mesh_.boundaryMesh().whichPatch(facei);
+            if (mesh_.boundaryMesh()[patchi].coupled())
+            {
+                grow(own[facei], nbrLayer[bFacei]);
+            }
+        }
+        // The overset-patch seeds are layer 1 already; keep them
+        layer.transfer(next);
+    }
+}
+
+
+Foam::scalar Foam::swimOversetStencil::cellLength(const label celli) const
+{
+    scalar a = 0;
+    for (const label facei : mesh_.cells()[celli])
+    {
+        a = max(a, mag(mesh_.faceAreas()[facei]));
+    }
+    return std::sqrt(a);
+}
+
+
+Foam::scalar Foam::swimOversetStencil::outside
+(
+    const label celli,
+    const point& p,
+    label& facei
+) const
+{
+    const vectorField& Sf = mesh_.faceAreas();
+    const vectorField& Cf = mesh_.faceCentres();
+    const labelList& own = mesh_.faceOwner();
+
+    scalar worst = -GREAT;
+    facei = -1;
+    for (const label f : mesh_.cells()[celli])
+    {
+        const scalar magS = mag(Sf[f]);
+        if (magS < VSMALL)
+        {
+            continue;
+        }
+        scalar s = ((p - Cf[f]) & Sf[f])/magS;
+        if (own[f] != celli)
+        {
+            s = -s;
+        }
+        if (s > worst)
+        {
+            worst = s;
+            facei = f;
+        }
+    }
+    return worst;
+}
+
+
+bool Foam::swimOversetStencil::contains
+(
+    const label celli,
+    const point& p
+) const
+{
+    label facei;
+    return outside(celli, p, facei) <= containTolerance*cellLength(celli);
+}
+
+
+Foam::donorCandidate Foam::swimOversetStencil::candidate
+(
+    const label zonei,
+    const label celli,
+    const point& p
+) const
+{
+    donorCandidate c;
+    c.zone = zonei;
+    c.proc = Pstream::myProcNo();
+    c.cell = celli;
+    c.volume = mesh_.cellVolumes()[celli];
+    c.centre = mesh_.cellCentres()[celli];
+    c.distance = mag(p - c.centre);
+    return c;
+}
+
+
+Foam::label Foam::swimOversetStencil::canonical
+(
+    const label celli,
+    const point& p
+) const
+{
+    label facei;
+    if (outside(celli, p, facei) < -containTolerance*cellLength(celli))
+    {
+        // Strictly inside: no other cell can contain p
+        return celli;
+    }
+
+    const label zonei = zoneID()[celli];
+    donorCandidate best = candidate(zonei, celli, p);
+    labelHashSet tried;
+    tried.insert(celli);
+    for (const label pointi : mesh_.cellPoints()[celli])
+    {
+        for (const label cellj : mesh_.pointCells()[pointi])
+        {
+            if (tried.insert(cellj) && contains(cellj, p))
+            {
+                const donorCandidate c = candidate(zonei, cellj, p);
+                if (donorCandidate::better(c, best))
+                {
+                    best = c;
+                }
+            }
+        }
+    }
+    return best.cell;
+}
+
+
+Foam::label Foam::swimOversetStencil::walk(label celli, const point& p) const
+{
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
+    label previous = -1;
+    for (label step = 0; step < maxWalk; ++step)
+    {
+        label facei;
+        if (outside(celli, p, facei) <= containTolerance*cellLength(celli))
+        {
+            return celli;
+        }
+        if (!mesh_.isInternalFace(facei))
+        {
+            // A wall, the zone's outer boundary or a processor boundary
+            return -1;
+        }
+        const label next = own[facei] == celli ? nei[facei] : own[facei];
+        if (next == previous)
+        {
+            // Oscillating between two cells (warped faces)
+            return -1;
+        }
+        previous = celli;
+        celli = next;
+    }
+    return -1;
+}
+
+
+const Foam::indexedOctree<Foam::treeDataCell>&
+Foam::swimOversetStencil::tree(const label zonei)
+{
+    const pointField& points = mesh_.points();
+    bool moved = !trees_.set(zonei);
+    if (!moved)
+    {
+        const pointField& p0 = treePoints_[zonei];
+        const labelList& zp = zonePoints_[zonei];
+        forAll(zp, i)
+        {
+            if (points[zp[i]] != p0[i])
+            {
+                moved = true;
+                break;
+            }
+        }
+    }
+    if (moved)
+    {
+        treePoints_[zonei] = pointField(points, zonePoints_[zonei]);
+        boundBox bb(treePoints_[zonei], false);
+        bb.inflate(1e-4);
+        trees_.set
+        (
+            zonei,
+            new indexedOctree<treeDataCell>
+            (
+                treeDataCell
+                (
+                    true, mesh_, zoneCells_[zonei], polyMesh::FACE_PLANES
+                ),
+                treeBoundBox(bb), 8, 10, 6
+            )
+        );
+    }
+    return trees_[zonei];
+}
+
+
+Foam::label Foam::swimOversetStencil::searchScratch
+(
+    const label zonei,
+    const point& p
+)
+{
+    if (zoneCells_[zonei].empty())
+    {
+        return -1;
+    }
+    const indexedOctree<treeDataCell>& t = tree(zonei);
+    const labelList& cells = t.shapes().cellLabels();
+
+    const label i = t.findInside(p);
+    if (i >= 0 && contains(cells[i], p))
+    {
+        return canonical(cells[i], p);
+    }
+
+    // On a face of the zone's boundary (to the tolerance): the cells round
+    // the nearest centre
+    const pointIndexHit hit = t.findNearest(p, GREAT);
+    if (!hit.hit())
+    {
+        return -1;
+    }
+    const label celli = cells[hit.index()];
+    if (contains(celli, p))
+    {
+        return canonical(celli, p);
+    }
+    for (const label pointi : mesh_.cellPoints()[celli])
+    {
+        for (const label cellj : mesh_.pointCells()[pointi])
+        {
+            if (contains(cellj, p))
+            {
+                return canonical(cellj, p);
+            }
+        }
+    }
+    return -1;
+}
+
+
+Foam::label Foam::swimOversetStencil::findDonor
+(
+    const label zonei,
+    const point& p,
+    const label acceptorGlobal,
+    const boundBox& zoneBb,
+    label& nTracked
+)
+{
+    if (!zoneBb.valid() || !zoneBb.contains(p))
+    {
+        return -1;
+    }
+    label celli = -1;
+    if (tracking_)
+    {
+        const auto iter = lastDonor_[zonei].cfind(acceptorGlobal);
+        if (iter.found())
+        {
+            celli = walk(*iter, p);
+            if (celli >= 0)
+            {
+                celli = canonical(celli, p);
+                ++nTracked;
+            }
+        }
+    }
+    if (celli < 0)
+    {
+        celli = searchScratch(zonei, p);
+    }
+    if (checkTracking_ && tracking_ && celli >= 0)
+    {
+        const label scratch = searchScratch(zonei, p);
+        if (scratch != celli)
+        {
+            FatalErrorInFunction
+                << "checkTracking: at time " << mesh_.time().timeName()
+                << " the tracked donor of the acceptor at " << p
+                << " in zone " << zonei << " is cell " << celli << " ("
+                << mesh_.cellCentres()[celli] << ") but the search from"
+                << " scratch gives " << scratch
+                << (scratch >= 0 ? " (" : "")
+                << (scratch >= 0 ? mesh_.cellCentres()[scratch] : point::zero)
+                << (scratch >= 0 ? ")" : "")
+                << exit(FatalError);
+        }
+    }
+    return celli;
+}
+
+
+void Foam::swimOversetStencil::calculate()
+{
+    // Processor time with microsecond resolution (cpuTime ticks at 100 Hz)
+    std::clock_t last = std::clock();
+    auto increment = [&last]()
+    {
+        const std::clock_t now = std::clock();
+        const scalar dt = scalar(now - last)/CLOCKS_PER_SEC;
+        last = now;
+        return dt;
+    };
+    timing_ = timing();
+
+    const labelList& zoneID = this->zoneID();
+    const pointField& C = mesh_.cellCentres();
+    const label myProc = Pstream::myProcNo();
+    const label nProcs = Pstream::nProcs();
+    const globalIndex gi(mesh_.nCells());
+
+    // 1. Holes
+    cutHoles(bodySurfaces());
+    timing_.holes = increment();
+
+    // 2. Acceptor layers
+    addLayers();
+    DynamicList<label> acceptors;
+    forAll(cellTypes_, celli)
+    {
+        if (cellTypes_[celli] == INTERPOLATED)
+        {
+            acceptors.append(celli);
+        }
+    }
+    timing_.layers = increment();
+
+    // 3. Every processor searches every acceptor (few) in its zones
+    List<pointField> allPoints(nProcs);
+    List<labelList> allZones(nProcs);
+    List<labelList> allCells(nProcs);
+    allPoints[myProc] = pointField(C, acceptors);
+    allZones[myProc] = labelList(UIndirectList<label>(zoneID, acceptors));
+    allCells[myProc] = acceptors;
+    gi.inplaceToGlobal(allCells[myProc]);
+    Pstream::gatherList(allPoints);
+    Pstream::scatterList(allPoints);
+    Pstream::gatherList(allZones);
+    Pstream::scatterList(allZones);
+    Pstream::gatherList(allCells);
+    Pstream::scatterList(allCells);
+    timing_.exchange += increment();
+
+    List<boundBox> zoneBb(nZones_);
+    forAll(zoneBb, zonei)
+    {
+        zoneBb[zonei] = boundBox(mesh_.points(), zonePoints_[zonei], false);
+        if (zoneBb[zonei].valid())
+        {
+            zoneBb[zonei].inflate(1e-6);
+        }
+    }
+
+    List<Map<label>> newLastDonor(nZones_);
+    label nTracked = 0;
+    PstreamBuffers candBufs(Pstream::commsTypes::nonBlocking);
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        const pointField& pts = allPoints[proci];
+        const labelList& zones = allZones[proci];
+        DynamicList<label> found;
+        DynamicList<donorCandidate> cands;
+        forAll(pts, k)
+        {
+            const label acceptorGlobal = allCells[proci][k];
+            donorCandidate best;
+            for (label zonei = 0; zonei < nZones_; ++zonei)
+            {
+                if (zonei == zones[k])
+                {
+                    continue;
+                }
+                const label celli = findDonor
+                (
+                    zonei, pts[k], acceptorGlobal, zoneBb[zonei], nTracked
+                );
+                if (celli >= 0)
+                {
+                    newLastDonor[zonei].insert(acceptorGlobal, celli);
+                    const donorCandidate c = candidate(zonei, celli, pts[k]);
+                    if (donorCandidate::better(c, best))
+                    {
+                        best = c;
+                    }
+                }
+            }
+            if (best.valid())
+            {
+                found.append(k);
+                cands.append(best);
+            }
+        }
+        // Always send (possibly nothing): every receive then has data
+        UOPstream os(proci, candBufs);
+        os << found << cands;
+    }
+    lastDonor_.transfer(newLastDonor);
+    timing_.search = increment();
+
+    candBufs.finishedSends();
+    List<donorCandidate> best(acceptors.size());
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        UIPstream is(proci, candBufs);
+        labelList found;
+        List<donorCandidate> cands;
+        is >> found >> cands;
+        forAll(found, i)
+        {
+            donorCandidate::combineOp()(best[found[i]], cands[i]);
+        }
+    }
+
+    // 4. Orphans
+    DynamicList<label> orphans;
+    forAll(best, k)
+    {
+        if (!best[k].valid())
+        {
+            orphans.append(k);
+        }
+    }
+    const label nOrphans = returnReduce(orphans.size(), sumOp<label>());
+    if (nOrphans)
+    {
+        List<pointField> where(nProcs);
+        where[myProc] = pointField
+        (
+            C, labelList(UIndirectList<label>(acceptors, orphans))
+        );
+        Pstream::gatherList(where);
+        const pointField all(ListListOps::combine<pointField>
+        (
+            where, accessOp<pointField>()
+        ));
+        const label nShow = min(all.size(), label(10));
+        if (stopOnOrphans_)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "At time " << mesh_.time().timeName() << ", " << nOrphans
+                << " acceptor cells have no donor in any other zone, at"
+                << " (first " << nShow << ") " << SubList<point>(all, nShow)
+                << nl << "    An overset block must cover the cells round"
+                << " the holes its body cuts, and its own outer acceptors"
+                << " must lie inside another zone. Check that the block"
+                << " reaches beyond the body and stays in the background;"
+                << " or set stopOnOrphans false to run on with these cells"
+                << " solved as ordinary cells." << exit(FatalIOError);
+        }
+        WarningInFunction
+            << "At time " << mesh_.time().timeName() << ", " << nOrphans
+            << " acceptor cells have no donor and are solved as ordinary"
+            << " cells, at (first " << nShow << ") "
+            << SubList<point>(all, nShow) << endl;
+        for (const label k : orphans)
+        {
+            cellTypes_[acceptors[k]] = CALCULATED;
+        }
+    }
+
+    // 5. The donor processors build the stencils: the donor cell and its
+    // face neighbours that are not holes, as global cells and centres
+    labelList globalIds(identity(mesh_.nCells(), gi.localStart()));
+    labelList nbrIds, nbrTypes;
+    pointField nbrCentres;
+    syncTools::swapBoundaryCellList(mesh_, globalIds, nbrIds);
+    syncTools::swapBoundaryCellList(mesh_, C, nbrCentres);
+    syncTools::swapBoundaryCellList(mesh_, cellTypes_, nbrTypes);
+
+    PstreamBuffers reqBufs(Pstream::commsTypes::nonBlocking);
+    {
+        List<DynamicList<label>> reqAcceptor(nProcs), reqCell(nProcs);
+        forAll(best, k)
+        {
+            if (best[k].valid())
+            {
+                reqAcceptor[best[k].proc].append(k);
+                reqCell[best[k].proc].append(best[k].cell);
+            }
+        }
+        forAll(reqAcceptor, proci)
+        {
+            UOPstream os(proci, reqBufs);
+            os << reqAcceptor[proci] << reqCell[proci];
+        }
+    }
+    reqBufs.finishedSends();
+
+    PstreamBuffers stencilBufs(Pstream::commsTypes::nonBlocking);
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        labelList reqAcceptor, reqCell;
+        {
+            UIPstream is(proci, reqBufs);
+            is >> reqAcceptor >> reqCell;
+        }
+        List<labelList> ids(reqCell.size());
+        List<pointList> pts(reqCell.size());
+        forAll(reqCell, i)
+        {
+            const label celli = reqCell[i];
+            DynamicList<label> id;
+            DynamicList<point> pt;
+            if (cellTypes_[celli] != HOLE)
+            {
+                id.append(globalIds[celli]);
+                pt.append(C[celli]);
+            }
+            for (const label facei : mesh_.cells()[celli])
+            {
+                if (mesh_.isInternalFace(facei))
+                {
+                    const label cellj =
+                        own[facei] == celli ? nei[facei] : own[facei];
+                    if (cellTypes_[cellj] != HOLE)
+                    {
+                        id.append(globalIds[cellj]);
+                        pt.append(C[cellj]);
+                    }
+                }
+                else
+                {
+                    const label bFacei = facei - mesh_.nInternalFaces();
+                    const label patchi =
+                        mesh_.boundaryMesh().whichPatch(facei);
+                    if
+                    (
+                        isA<processorPolyPatch>(mesh_.boundaryMesh()[patchi])
+                     && nbrTypes[bFacei] != HOLE
+                    )
+                    {
+                        id.append(nbrIds[bFacei]);
+                        pt.append(nbrCentres[bFacei]);
+                    }
+                }
+            }
+            ids[i].transfer(id);
+            pts[i].transfer(pt);
+        }
+        UOPstream os(proci, stencilBufs);
+        os << reqAcceptor << ids << pts;
+    }
+    stencilBufs.finishedSends();
+    timing_.exchange += increment();
+
+    // 6. Weights at the acceptors' processor
+    cellStencil_.setSize(mesh_.nCells());
+    cellInterpolationWeights_.setSize(mesh_.nCells());
+    forAll(cellStencil_, celli)
+    {
+        cellStencil_[celli].clear();
+        cellInterpolationWeights_[celli].clear();
+    }
+    cellInterpolationWeight_.setSize(mesh_.nCells());
+    cellInterpolationWeight_ = 0;
+    label nFallback = 0;
+    for (label proci = 0; proci < nProcs; ++proci)
+    {
+        UIPstream is(proci, stencilBufs);
+        labelList reqAcceptor;
+        List<labelList> ids;
+        List<pointList> pts;
+        is >> reqAcceptor >> ids >> pts;
+        forAll(reqAcceptor, i)
+        {
+            const label celli = acceptors[reqAcceptor[i]];
+            if (ids[i].empty())
+            {
+                // Only holes round the donor: an orphan after all
+                FatalIOErrorInFunction(dict_)
+                    << "At time " << mesh_.time().timeName()
+                    << " the acceptor at " << C[celli] << " lies in a hole"
+                    << " of its donor zone whose neighbours are all holes:"
+                    << " the block is too small round its body there."
+                    << exit(FatalIOError);
+            }
+            sortStencil(ids[i], pts[i]);
+            if (!weightCalc_.weights(C[celli], pts[i], cellInterpolationWeights_[celli]))
+            {
+                ++nFallback;
+            }
+            cellStencil_[celli].transfer(ids[i]);
+            cellInterpolationWeight_[celli] = 1;
+        }
+    }
+    DynamicList<label> interp;
+    forAll(cellTypes_, celli)
+    {
+        if (cellTypes_[celli] == INTERPOLATED)
+        {
+            interp.append(celli);
+        }
+    }
+    interpolationCells_.transfer(interp);
+    timing_.weights = increment();
+
+    if (writeStencil_ && mesh_.time().writeTime())
+    {
+        writeStencilFile(gi);
+    }
+
+    // Global cells to slots of the distributed field
+    List<Map<label>> compactMap;
+    cellInterpolationMap_.reset
+    (
+        new mapDistribute(gi, cellStencil_, compactMap)
+    );
+    timing_.exchange += increment();
+
+    if (log_)
+    {
+        label nHoles = 0;
+        for (const label t : cellTypes_)
+        {
+            nHoles += (t == HOLE);
+        }
+        Info<< "swimOverset: holes " << returnReduce(nHoles, sumOp<label>())
+            << " acceptors "
+            << returnReduce(interpolationCells_.size(), sumOp<label>())
+            << " orphans " << nOrphans
+            << " tracked " << returnReduce(nTracked, sumOp<label>())
+            << " fallback weights " << returnReduce(nFallback, sumOp<label>())
+            << nl
+            << "swimOverset: time [s] holes "
+            << returnReduce(timing_.holes, maxOp<scalar>())
+            << " layers " << returnReduce(timing_.layers, maxOp<scalar>())
+            << " search " << returnReduce(timing_.search, maxOp<scalar>())
+            << " exchange " << returnReduce(timing_.exchange, maxOp<scalar>())
+            << " weights " << returnReduce(timing_.weights, maxOp<scalar>())
+            << endl;
+    }
+}
+
+
+void Foam::swimOversetStencil::writeStencilFile(const globalIndex& gi) const
+{
+    // One file per processor: acceptor cell, then (processor, cell, weight)
+    // of each donor, in this processor's numbering (a test maps them to the
+    // undecomposed mesh through cellProcAddressing)
+    const fileName dir
+    (
+        mesh_.time().globalPath()/"postProcessing"/"swimOverset"
+       /mesh_.time().timeName()
+    );
+    mkDir(dir);
+    OFstream os
+    (
+        dir/(Pstream::parRun()
+          ? word("processor" + Foam::name(Pstream::myProcNo()))
+          : word("serial"))
+    );
+    os.precision(17);
+    os  << "# acceptorCell nDonors (donorProc donorCell weight)..." << nl;
+    for (const label celli : interpolationCells_)
+    {
+        const labelList& st = cellStencil_[celli];
+        const scalarList& w = cellInterpolationWeights_[celli];
+        os  << celli << ' ' << st.size();
+        forAll(st, i)
+        {
+            const label proci = gi.whichProcID(st[i]);
+            os  << ' ' << proci << ' ' << gi.toLocal(proci, st[i])
+                << ' ' << w[i];
+        }
+        os  << nl;
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::swimOversetStencil::swimOversetStencil
+(
+    const fvMesh& mesh,
+    const dictionary& dict,
+    const bool doUpdate
+)
+:
+    cellCellStencil(mesh),
+    dict_(dict),
+    nLayers_(dict.getOrDefault<label>("nLayers", 1)),
+    holeCuttingPatchNames_
+    (
+        dict.getOrDefault<wordRes>("holeCuttingPatches", wordRes())
+    ),
+    stopOnOrphans_(dict.getOrDefault<bool>("stopOnOrphans", true)),
+    tracking_(dict.getOrDefault<bool>("tracking", true)),
+    checkTracking_(dict.getOrDefault<bool>("checkTracking", false)),
+    log_(dict.getOrDefault<bool>("log", false)),
+    writeStencil_(dict.getOrDefault<bool>("writeStencil", false)),
+    weightCalc_
+    (
+        mesh.geometricD(),
+        dict.getOrDefault<scalar>("maxCondition", 1e8),
+        dict.getOrDefault<scalar>("maxWeight", 3)
+    ),
+    emptyDir_(-1),
+    nZones_(0),
+    cellTypes_(mesh.nCells(), CALCULATED),
+    cellInterpolationWeight_(mesh.nCells(), Zero)
+{
+    nonInterpolatedFields_.insert("cellTypes");
+
+    if (nLayers_ < 1 || nLayers_ > 4)
+    {
+        FatalIOErrorInFunction(dict)
+            << "nLayers " << nLayers_ << " is out of range: 1 to 4 acceptor"
+            << " layers (1 for v1912's overset discretisation)."
+            << exit(FatalIOError);
+    }
+    const scalar maxCondition = dict.getOrDefault<scalar>("maxCondition", 1e8);
+    const scalar maxWeight = dict.getOrDefault<scalar>("maxWeight", 3);
+    if (maxCondition < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxCondition " << maxCondition << " must be at least 1."
+            << exit(FatalIOError);
+    }
+    if (maxWeight < 1)
+    {
+        FatalIOErrorInFunction(dict)
+            << "maxWeight " << maxWeight << " must be at least 1."
+            << exit(FatalIOError);
+    }
+    if (mesh.nGeometricD() == 2)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            if (mesh.geometricD()[d] < 0)
+            {
+                emptyDir_ = d;
+            }
+        }
+    }
+    else if (mesh.nGeometricD() < 2)
+    {
+        FatalIOErrorInFunction(dict)
+            << "swimOverset works on 2D and 3D meshes; this mesh has "
+            << mesh.nGeometricD() << " geometric directions."
+            << exit(FatalIOError);
+    }
+
+    // zoneID must exist: say what to do rather than fail in the read
+    if (!mesh.foundObject<labelIOList>("zoneID"))
+    {
+        const word instance =
+            mesh.time().findInstance(mesh.dbDir(), "zoneID", IOobject::READ_IF_PRESENT);
+        IOobject io("zoneID", instance, mesh, IOobject::MUST_READ);
+        if (!io.typeHeaderOk<volScalarField>(false))
+        {
+            FatalIOErrorInFunction(dict)
+                << "swimOverset needs the cell field zoneID (0 in the"
+                << " background, 1, 2, ... in the blocks) in "
+                << mesh.time().timeName() << "/ or an earlier time; write it"
+                << " with setFields or topoSet + setFields as the tutorials"
+                << " do." << exit(FatalIOError);
+        }
+    }
+
+    readZones();
+    findBodyPatches();
+    findOversetPatches();
+    trees_.setSize(nZones_);
+    treePoints_.setSize(nZones_);
+    lastDonor_.setSize(nZones_);
+
+    // Until the first update: no acceptors (the stencil's size is not the
+    // mesh's, which v1912's interpolation reads as "nothing to interpolate")
+    {
+        labelListList noStencil;
+        List<Map<label>> compactMap;
+        cellInterpolationMap_.reset
+        (
+            new mapDistribute(globalIndex(mesh.nCells()), noStencil, compactMap)
+        );
+    }
+    if (doUpdate)
+    {
+        update();
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::swimOversetStencil::update()
+{
+    calculate();
+    return true;
+}
+
+
+void Foam::swimOversetStencil::stencilWeights
+(
+    const point& sample,
+    const pointList& donorCcs,
+    scalarList& weights
+) const
+{
+    weightCalc_.weights(sample, donorCcs, weights);
+}
+
+
+// ************************************************************************* //
