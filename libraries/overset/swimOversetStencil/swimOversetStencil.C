@@ -691,6 +691,8 @@ void Foam::swimOversetStencil::calculate()
     const label myProc = Pstream::myProcNo();
     const label nProcs = Pstream::nProcs();
     const globalIndex gi(mesh_.nCells());
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
 
     // 1. Holes
     cutHoles(bodySurfaces());
@@ -734,6 +736,49 @@ void Foam::swimOversetStencil::calculate()
         }
     }
 
+    // The neighbours' types, ids and centres across processor faces: a
+    // donor cell's stencil may reach there
+    labelList globalIds(identity(mesh_.nCells(), gi.localStart()));
+    labelList nbrIds, nbrTypes;
+    pointField nbrCentres;
+    syncTools::swapBoundaryCellList(mesh_, globalIds, nbrIds);
+    syncTools::swapBoundaryCellList(mesh_, C, nbrCentres);
+    syncTools::swapBoundaryCellList(mesh_, cellTypes_, nbrTypes);
+
+    // A donor cell that is a hole (the acceptor centre lies in a hole cell
+    // of the donor zone) donates through its neighbours: only if one is not
+    // a hole
+    auto canDonate = [&](const label celli)
+    {
+        if (cellTypes_[celli] != HOLE)
+        {
+            return true;
+        }
+        for (const label facei : mesh_.cells()[celli])
+        {
+            if (mesh_.isInternalFace(facei))
+            {
+                const label cellj = own[facei] == celli ? nei[facei] : own[facei];
+                if (cellTypes_[cellj] != HOLE)
+                {
+                    return true;
+                }
+            }
+            else if
+            (
+                isA<processorPolyPatch>
+                (
+                    mesh_.boundaryMesh()[mesh_.boundaryMesh().whichPatch(facei)]
+                )
+             && nbrTypes[facei - mesh_.nInternalFaces()] != HOLE
+            )
+            {
+                return true;
+            }
+        }
+        return false;
+    };
+
     List<Map<label>> newLastDonor(nZones_);
     label nTracked = 0;
     PstreamBuffers candBufs(Pstream::commsTypes::nonBlocking);
@@ -760,6 +805,9 @@ void Foam::swimOversetStencil::calculate()
                 if (celli >= 0)
                 {
                     newLastDonor[zonei].insert(acceptorGlobal, celli);
+                }
+                if (celli >= 0 && canDonate(celli))
+                {
                     const donorCandidate c = candidate(zonei, celli, pts[k]);
                     if (donorCandidate::better(c, best))
                     {
@@ -843,12 +891,6 @@ void Foam::swimOversetStencil::calculate()
 
     // 5. The donor processors build the stencils: the donor cell and its
     // face neighbours that are not holes, as global cells and centres
-    labelList globalIds(identity(mesh_.nCells(), gi.localStart()));
-    labelList nbrIds, nbrTypes;
-    pointField nbrCentres;
-    syncTools::swapBoundaryCellList(mesh_, globalIds, nbrIds);
-    syncTools::swapBoundaryCellList(mesh_, C, nbrCentres);
-    syncTools::swapBoundaryCellList(mesh_, cellTypes_, nbrTypes);
 
     PstreamBuffers reqBufs(Pstream::commsTypes::nonBlocking);
     {
@@ -870,8 +912,6 @@ void Foam::swimOversetStencil::calculate()
     reqBufs.finishedSends();
 
     PstreamBuffers stencilBufs(Pstream::commsTypes::nonBlocking);
-    const labelList& own = mesh_.faceOwner();
-    const labelList& nei = mesh_.faceNeighbour();
     for (label proci = 0; proci < nProcs; ++proci)
     {
         labelList reqAcceptor, reqCell;
@@ -949,16 +989,6 @@ void Foam::swimOversetStencil::calculate()
         forAll(reqAcceptor, i)
         {
             const label celli = acceptors[reqAcceptor[i]];
-            if (ids[i].empty())
-            {
-                // Only holes round the donor: an orphan after all
-                FatalIOErrorInFunction(dict_)
-                    << "At time " << mesh_.time().timeName()
-                    << " the acceptor at " << C[celli] << " lies in a hole"
-                    << " of its donor zone whose neighbours are all holes:"
-                    << " the block is too small round its body there."
-                    << exit(FatalIOError);
-            }
             sortStencil(ids[i], pts[i]);
             if (!weightCalc_.weights(C[celli], pts[i], cellInterpolationWeights_[celli]))
             {

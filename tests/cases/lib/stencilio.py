@@ -1,0 +1,96 @@
+"""Read swimOverset's stencil files (writeStencil true) in the undecomposed
+mesh's cell numbering, to compare stencils across decompositions."""
+import glob
+import os
+import re
+
+import numpy as np
+
+
+def read_label_list(path):
+    """An OpenFOAM ascii labelList file (e.g. cellProcAddressing)."""
+    text = open(path).read()
+    body = text[text.index("}") + 1:] if "FoamFile" in text else text
+    m = re.search(r"(\d+)\s*\(", body)
+    n = int(m.group(1))
+    values = np.array(body[m.end():body.index(")", m.end())].split(), dtype=np.int64)
+    assert values.size == n, (path, values.size, n)
+    return values
+
+
+def read_stencils(case, time):
+    """{acceptor: sorted [(donor, weight), ...]} in undecomposed numbering
+    for the stencil written at `time` by a serial or decomposed run."""
+    d = os.path.join(case, "postProcessing", "swimOverset", time)
+    files = sorted(glob.glob(os.path.join(d, "*")))
+    assert files, f"no stencil files in {d}"
+    addressing = {}
+    for f in files:
+        name = os.path.basename(f)
+        if name.startswith("processor"):
+            proc = int(name[len("processor"):])
+            addressing[proc] = read_label_list(
+                os.path.join(case, f"processor{proc}", "constant", "polyMesh",
+                             "cellProcAddressing"))
+
+    def to_global(proc, cell):
+        return int(addressing[proc][cell]) if addressing else cell
+
+    stencils = {}
+    for f in files:
+        name = os.path.basename(f)
+        own = int(name[len("processor"):]) if name.startswith("processor") else None
+        for line in open(f):
+            if line.startswith("#"):
+                continue
+            v = line.split()
+            acceptor = to_global(own, int(v[0])) if own is not None else int(v[0])
+            n = int(v[1])
+            donors = []
+            for i in range(n):
+                proc, cell, w = int(v[2 + 3*i]), int(v[3 + 3*i]), float(v[4 + 3*i])
+                donors.append((to_global(proc, cell) if addressing else cell, w))
+            assert acceptor not in stencils, f"acceptor {acceptor} twice"
+            stencils[acceptor] = sorted(donors)
+    return stencils
+
+
+def compare(a, b):
+    """(number of acceptors, acceptors whose donor sets differ, max weight
+    difference over the common ones)"""
+    differ = sorted(set(a) ^ set(b))
+    dw = 0.0
+    for k in set(a) & set(b):
+        da, db = a[k], b[k]
+        if [d for d, _ in da] != [d for d, _ in db]:
+            differ.append(k)
+            continue
+        dw = max(dw, max(abs(x - y) for (_, x), (_, y) in zip(da, db)))
+    return len(a), differ, dw
+
+
+def read_scalar_field(path):
+    """The internal field of an ascii volScalarField (uniform or not)."""
+    text = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\(", text)
+    if m:
+        n = int(m.group(1))
+        return np.array(text[m.end():text.index(")", m.end())].split(), dtype=float)[:n]
+    raise ValueError(f"{path}: not a nonuniform scalar field")
+
+
+def read_faces(path):
+    """An ascii faceList (polyMesh/faces) as a list of point-label lists."""
+    text = open(path).read()
+    body = text[text.index("}") + 1:]
+    m = re.search(r"(\d+)\s*\(", body)
+    return [[int(p) for p in f.split()]
+            for f in re.findall(r"\d+\(([\d ]+)\)", body[m.end():])]
+
+
+def patch_range(path, name):
+    """(startFace, nFaces) of a patch in polyMesh/boundary."""
+    text = open(path).read()
+    m = re.search(r"\b" + re.escape(name) + r"\s*\{([^}]*)\}", text)
+    entries = dict(re.findall(r"(\w+)\s+([^;]+);", m.group(1)))
+    return int(entries["startFace"]), int(entries["nFaces"])

@@ -1,0 +1,131 @@
+#!/usr/bin/env bash
+# swimFoam's overset stencil (libswimOverset, method swimOverset) on the
+# tethered foil's moving C-grid, stock overPimpleDyMFoam:
+# - 50 steps of the moving block with checkTracking: every tracked donor is
+#   compared with a search from scratch (the run stops on any difference),
+#   and the tracking really is used (tracked = acceptors after step 1);
+# - holes only inside the foil: the background holes are exactly the
+#   background cells whose centres topoSet's surfaceToCell finds inside the
+#   foil's own surface;
+# - 2 ranks (simple along x) and 3 ranks (simple along y): the same donors
+#   for every acceptor (by undecomposed cell index) and weights to 1e-12;
+# - restart from a written time: the same stencil as the uninterrupted run;
+# - bad input: an unknown hole-cutting patch, a missing zoneID and orphan
+#   acceptors each stop with a named error.
+. "$(dirname "$0")/lib/common.sh"
+tutorial="$SWIM_TOP/tutorials/tethered/undulatingFoil2D"
+
+freshCase "$tutorial" swimOverset
+./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
+for e in "adjustTimeStep no" "deltaT 0.002" "endTime 0.1" "writeControl timeStep" \
+         "writeInterval 5" "writePrecision 17" "writeFormat ascii"; do
+    set -- $e
+    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
+done
+foamDictionary system/controlDict -entry functions -set "{}" > /dev/null
+foamDictionary system/controlDict -entry libs -set "(overset swimOverset)" > /dev/null
+foamDictionary system/fvSchemes -entry oversetInterpolation -set \
+    "{ method swimOverset; log true; writeStencil true; checkTracking true; }" > /dev/null
+run foamFormatConvert -constant
+base="$WORK/swimOverset.base"
+rm -rf "$base" && cp -r . "$base"
+
+run overPimpleDyMFoam
+"$SWIMFOAM_PYTHON" - <<'PY' || fail "tracking not exercised"
+import re
+lines = [l for l in open("log.overPimpleDyMFoam") if l.startswith("swimOverset: holes")]
+rows = [tuple(int(x) for x in re.findall(r"(?:acceptors|tracked|orphans) (\d+)", l)) for l in lines]
+print(f"{len(rows)} stencil updates; first: acceptors/orphans/tracked {rows[0]}, last {rows[-1]}")
+assert len(rows) >= 50
+assert rows[0][2] == 0                          # nothing to track at the start
+assert all(r[1] == 0 for r in rows)             # no orphans
+# acceptors new in a step (the foil moves) have no previous donor
+ratio = min(r[2]/r[0] for r in rows[1:])
+print(f"smallest tracked share after the first update: {ratio:.3f}")
+assert ratio > 0.9
+PY
+pass "50 moving steps: donors tracked, tracking = search from scratch"
+
+# Holes against an independent inside test: the crossing number of the cell
+# centres against the foil patch's outline at the written time
+run postProcess -func writeCellCentres -time 0.1
+"$SWIMFOAM_PYTHON" - <<'PY' || fail "holes differ from the background cells inside the foil"
+import numpy as np, foamio, stencilio
+types = stencilio.read_scalar_field("0.1/cellTypes")
+zone = stencilio.read_scalar_field("0.1/zoneID")
+C = foamio.read_vector_list("0.1/C")
+X = foamio.read_vector_list("0.1/polyMesh/points")
+faces = stencilio.read_faces("constant/polyMesh/faces")
+start, n = stencilio.patch_range("constant/polyMesh/boundary", "foil")
+# Each quad of the extruded wall has one edge on the back plane
+zmin = X[:, 2].min()
+edges = []
+for f in faces[start:start + n]:
+    back = [p for p in f if abs(X[p, 2] - zmin) < 1e-9]
+    assert len(back) == 2
+    edges.append(back)
+e = np.array(edges)
+a, b = X[e[:, 0], :2], X[e[:, 1], :2]
+x, y = C[:, 0:1], C[:, 1:2]
+# crossings of the ray from each centre in +x with each edge
+cond = (a[:, 1] > y) != (b[:, 1] > y)
+xc = a[:, 0] + (y - a[:, 1])*(b[:, 0] - a[:, 0])/np.where(cond, b[:, 1] - a[:, 1], 1)
+inside = (np.sum(cond & (xc > x), axis=1) % 2 == 1) & (zone == 0)
+holes = types == 2
+print(f"background cells inside the foil: {inside.sum()}, holes: {holes.sum()}, "
+      f"in the block: {(holes & (zone != 0)).sum()}, differing: {(inside != holes).sum()}")
+assert inside.sum() > 0 and np.array_equal(inside, holes)
+PY
+pass "holes = the background cells inside the foil, no others"
+
+# Decompositions: 2 ranks along x, 3 along y, to t = 0.02
+for layout in "2 (2 1 1)" "3 (1 3 1)"; do
+    n=${layout%% *}; dirs=${layout#* }
+    rm -rf "$WORK/swimOverset.np$n" && cp -r "$base" "$WORK/swimOverset.np$n"
+    ( cd "$WORK/swimOverset.np$n"
+      foamDictionary system/controlDict -entry endTime -set 0.02 > /dev/null
+      foamDictionary system/decomposeParDict -entry numberOfSubdomains -set "$n" > /dev/null
+      foamDictionary system/decomposeParDict -entry coeffs/n -set "$dirs" > /dev/null
+      run decomposePar
+      mpirun -np "$n" overPimpleDyMFoam -parallel > log.overPimpleDyMFoam 2>&1 \
+          || { tail -30 log.overPimpleDyMFoam; fail "overPimpleDyMFoam on $n ranks"; } )
+done
+"$SWIMFOAM_PYTHON" - "$WORK" <<'PY' || fail "decomposed stencils differ from serial"
+import sys, stencilio
+work = sys.argv[1]
+serial = stencilio.read_stencils(".", "0.02")
+for n in (2, 3):
+    par = stencilio.read_stencils(f"{work}/swimOverset.np{n}", "0.02")
+    nAcc, differ, dw = stencilio.compare(serial, par)
+    print(f"{n} ranks: {nAcc} acceptors, {len(differ)} with other donors, max weight difference {dw:.1e}")
+    assert not differ and dw < 1e-12
+PY
+pass "1, 2 and 3 ranks: same donors, weights to 1e-12"
+
+# Restart from 0.05: the stencil at 0.06 as in the uninterrupted run
+cp -r postProcessing/swimOverset/0.06 "$WORK/swimOverset.0.06"
+rm -rf 0.06 0.07 0.08 0.09 0.1 postProcessing/swimOverset/0.06
+foamDictionary system/controlDict -entry endTime -set 0.06 > /dev/null
+LOGSUFFIX=.restart run overPimpleDyMFoam
+cmp -s postProcessing/swimOverset/0.06/serial "$WORK/swimOverset.0.06/serial" \
+    || fail "restart stencil differs"
+pass "restart from 0.05 gives the same stencil at 0.06"
+
+# Bad input: each stops with an error that names it
+badRun() {  # name, expected message, then the edits
+    local name=$1 expect=$2; shift 2
+    rm -rf "$WORK/swimOverset.$name" && cp -r "$base" "$WORK/swimOverset.$name"
+    ( cd "$WORK/swimOverset.$name"
+      eval "$@"
+      if overPimpleDyMFoam > log.overPimpleDyMFoam 2>&1; then
+          fail "$name: the run did not stop"
+      fi
+      grep -q "$expect" log.overPimpleDyMFoam \
+          || { tail -20 log.overPimpleDyMFoam; fail "$name: no message '$expect'"; } )
+    pass "bad input ($name) stops: $expect"
+}
+badRun unknownPatch "holeCuttingPatches: no patch matches 'fin'" \
+    'foamDictionary system/fvSchemes -entry oversetInterpolation/holeCuttingPatches -add "(foil fin)" > /dev/null'
+badRun noZoneID "needs the cell field zoneID" 'rm 0/zoneID'
+badRun orphans "acceptor cells have no donor" \
+    'foamDictionary system/fvSchemes -entry oversetInterpolation/holeCuttingPatches -add "(foil inlet outlet topAndBottom)" > /dev/null'
