@@ -22,6 +22,8 @@ for e in "adjustTimeStep no" "deltaT 0.002" "endTime 0.1" "writeControl timeStep
     set -- $e
     foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
 done
+conv="$WORK/swimOverset.converged"
+rm -rf "$conv" && cp -r . "$conv"
 foamDictionary system/controlDict -entry functions -set "{}" > /dev/null
 foamDictionary system/controlDict -entry libs -set "(overset swimOverset)" > /dev/null
 foamDictionary system/fvSchemes -entry oversetInterpolation -set \
@@ -101,6 +103,39 @@ for n in (2, 3):
     assert not differ and dw < 1e-12
 PY
 pass "1, 2 and 3 ranks: same donors, weights to 1e-12"
+
+# Forces with converged linear solvers, serial against 2 ranks. The stencils
+# are identical (above); what is left (measured 7.8e-7 over 5 steps, against
+# 7.2e-5 with trackingInverseDistance in the same setting) comes from outside
+# the stencil: the second pressure corrector's initial residual already
+# differs at 1e-4 after a first p solve converged to 1e-15 (v1912's
+# decomposed overset assembly; not localised yet)
+( cd "$conv"
+  foamDictionary system/controlDict -entry endTime -set 0.01 > /dev/null
+  foamDictionary system/controlDict -entry libs -set "(overset swimOverset)" > /dev/null
+  foamDictionary system/fvSchemes -entry oversetInterpolation -set "{ method swimOverset; }" > /dev/null
+  for s in p pFinal '"pcorr.*"' '"U.*"'; do
+      foamDictionary system/fvSolution -entry "solvers/$s/tolerance" -set 1e-15 > /dev/null
+      foamDictionary system/fvSolution -entry "solvers/$s/relTol" -set 0 > /dev/null
+      foamDictionary system/fvSolution -entry "solvers/$s/maxIter" -set 2000 > /dev/null
+  done
+  rm -rf "$conv.np2" && cp -r . "$conv.np2"
+  run overPimpleDyMFoam
+  cd "$conv.np2"
+  run decomposePar
+  mpirun -np 2 overPimpleDyMFoam -parallel > log.overPimpleDyMFoam 2>&1 \
+      || { tail -30 log.overPimpleDyMFoam; fail "converged run on 2 ranks"; } )
+"$SWIMFOAM_PYTHON" - "$conv" <<'PY' || fail "converged forces differ between serial and 2 ranks"
+import sys, numpy as np, foamio
+conv = sys.argv[1]
+fs = foamio.read_force_dat(f"{conv}/postProcessing/forces/0/force.dat")
+fp = foamio.read_force_dat(f"{conv}.np2/postProcessing/forces/0/force.dat")
+assert fs.shape == fp.shape and len(fs) >= 5, (fs.shape, fp.shape)
+d = np.abs(fs[:, 1:3] - fp[:, 1:3]).max()/np.abs(fs[:, 1:3]).max()
+print(f"converged solvers, {len(fs)} steps: serial vs 2 ranks force relative difference {d:.1e}")
+assert d < 1e-5
+PY
+pass "converged solvers: serial and 2-rank forces agree to 1e-5"
 
 # Restart from 0.05: the stencil at 0.06 as in the uninterrupted run
 cp -r postProcessing/swimOverset/0.06 "$WORK/swimOverset.0.06"
