@@ -61,6 +61,61 @@ void Foam::leastSquaresDonorWeights::inverseDistance
 }
 
 
+template<int N>
+bool Foam::leastSquaresDonorWeights::solve
+(
+    const point& sample,
+    const UList<point>& donors,
+    const scalar h,
+    const label dirs[3],
+    scalarList& w
+) const
+{
+    typedef Eigen::Matrix<double, N, 1> rowVector;
+    typedef Eigen::Matrix<double, N, N> matrix;
+
+    const label n = donors.size();
+    List<rowVector> a(n);
+    scalarList omega(n);
+    matrix M = matrix::Zero();
+    for (label i = 0; i < n; ++i)
+    {
+        const vector dx = (donors[i] - sample)/h;
+        a[i](0) = 1;
+        for (label k = 0; k < N - 1; ++k)
+        {
+            a[i](1 + k) = dx[dirs[k]];
+        }
+        omega[i] = 1/(magSqr(dx) + 0.01);
+        M += omega[i]*a[i]*a[i].transpose();
+    }
+
+    const Eigen::SelfAdjointEigenSolver<matrix> eig(M);
+    const rowVector lambda = eig.eigenvalues();
+    if (lambda(0) <= 0 || lambda(N - 1) > maxCondition_*lambda(0))
+    {
+        inverseDistance(sample, donors, w);
+        return false;
+    }
+
+    // w_i = omega_i a_i . (M^-1 e_0)
+    const rowVector c =
+        eig.eigenvectors()
+       *(eig.eigenvectors().row(0).transpose().cwiseQuotient(lambda));
+    w.setSize(n);
+    for (label i = 0; i < n; ++i)
+    {
+        w[i] = omega[i]*a[i].dot(c);
+        if (mag(w[i]) > maxWeight_)
+        {
+            inverseDistance(sample, donors, w);
+            return false;
+        }
+    }
+    return true;
+}
+
+
 bool Foam::leastSquaresDonorWeights::weights
 (
     const point& sample,
@@ -97,44 +152,18 @@ bool Foam::leastSquaresDonorWeights::weights
         return false;
     }
 
-    // Rows [1, dx/h] and weights omega, in units of h (scale-free condition)
-    Eigen::MatrixXd A(n, nUnknown);
-    Eigen::VectorXd omega(n);
-    for (label i = 0; i < n; ++i)
+    // Rows a_i = [1, dx_i/h] and weights omega_i, in units of h (a
+    // scale-free condition number); M = sum omega_i a_i a_i^T
+    if (nDir == 3)
     {
-        const vector dx = (donors[i] - sample)/h;
-        A(i, 0) = 1;
-        for (label k = 0; k < nDir; ++k)
-        {
-            A(i, 1 + k) = dx[dirs[k]];
-        }
-        omega(i) = 1/(magSqr(dx) + 0.01);
+        return solve<4>(sample, donors, h, dirs, w);
     }
-    const Eigen::MatrixXd M = A.transpose()*omega.asDiagonal()*A;
-
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(M);
-    const Eigen::VectorXd lambda = eig.eigenvalues();
-    if (lambda(0) <= 0 || lambda(nUnknown - 1) > maxCondition_*lambda(0))
+    if (nDir == 2)
     {
-        inverseDistance(sample, donors, w);
-        return false;
+        return solve<3>(sample, donors, h, dirs, w);
     }
-
-    // w_i = omega_i A_i . (M^-1 e_0)
-    const Eigen::VectorXd c =
-        eig.eigenvectors()
-       *(eig.eigenvectors().row(0).transpose().cwiseQuotient(lambda));
-    w.setSize(n);
-    for (label i = 0; i < n; ++i)
-    {
-        w[i] = omega(i)*A.row(i).dot(c);
-        if (mag(w[i]) > maxWeight_)
-        {
-            inverseDistance(sample, donors, w);
-            return false;
-        }
-    }
-    return true;
+    inverseDistance(sample, donors, w);
+    return false;
 }
 
 

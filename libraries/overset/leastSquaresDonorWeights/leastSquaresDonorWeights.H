@@ -55,6 +55,20 @@ class leastSquaresDonorWeights
         scalar maxWeight_;
 
 
+    // Private Member Functions
+
+        //- The fit with N unknowns (1 + the number of directions)
+        template<int N>
+        bool solve
+        (
+            const point& sample,
+            const UList<point>& donors,
+            const scalar h,
+            const label dirs[3],
+            scalarList& w
+        ) const;
+
+
 public:
 
     // Constructors
