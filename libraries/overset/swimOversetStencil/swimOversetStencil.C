@@ -29,6 +29,10 @@ namespace
     // far above round-off, far below any geometric feature
     constexpr Foam::scalar containTolerance = 1e-9;
 
+    // Largest gap (of the cell's size) between warped cells' face planes
+    // that a point may fall into and still find its donor
+    constexpr Foam::scalar gapTolerance = 0.25;
+
     // Longest walk before a search from scratch
     constexpr Foam::label maxWalk = 200;
 
@@ -183,50 +187,36 @@ void Foam::swimOversetStencil::findBodyPatches()
             continue;
         }
 
-        // The patch's zone: the same for all its faces
-        label zone = -1;
-        bool mixed = false;
-        for (const label celli : pp.faceCells())
-        {
-            if (zone >= 0 && zoneID[celli] != zone)
-            {
-                mixed = true;
-            }
-            zone = max(zone, zoneID[celli]);
-        }
-        const label zoneMax = returnReduce(zone, maxOp<label>());
-        label zoneMin = returnReduce(zone < 0 ? labelMax : zone, minOp<label>());
-        if (returnReduce(mixed, orOp<bool>()) || (zoneMax >= 0 && zoneMin != zoneMax))
-        {
-            FatalIOErrorInFunction(dict_)
-                << "Patch " << pp.name() << " has faces in more than one"
-                << " zone: a body patch must belong to one zone."
-                << exit(FatalIOError);
-        }
-        if (zoneMax < 0)
-        {
-            continue;
-        }
-
-        // A body has the fluid outside: its face normals (out of the fluid)
-        // point into it and the enclosed signed volume is negative; a
-        // domain's outer wall has the opposite sign
-        scalar volume = 0;
+        // Each zone's faces of the patch are a body of their own (merged
+        // blocks share patch names). A body has the fluid outside: the face
+        // normals (out of the fluid) point into it and the enclosed signed
+        // volume is negative; a domain's outer wall has the opposite sign
+        const label nZones = max(nZones_, label(1));
+        scalarList volume(nZones, Zero);
+        boolList has(nZones, false);
         forAll(pp, i)
         {
-            volume += pp.faceCentres()[i] & pp.faceAreas()[i];
+            const label zonei = zoneID[pp.faceCells()[i]];
+            volume[zonei] += pp.faceCentres()[i] & pp.faceAreas()[i];
+            has[zonei] = true;
         }
-        reduce(volume, sumOp<scalar>());
-        if (!listed && volume >= 0)
+        Pstream::listCombineGather(volume, plusEqOp<scalar>());
+        Pstream::listCombineScatter(volume);
+        Pstream::listCombineGather(has, orEqOp<bool>());
+        Pstream::listCombineScatter(has);
+        forAll(volume, zonei)
         {
-            continue;
-        }
-        patches.append(patchi);
-        zones.append(zoneMax);
-        if (log_)
-        {
-            Info<< "swimOverset: patch " << pp.name() << " (zone " << zoneMax
-                << ") cuts holes in the other zones" << endl;
+            if (!has[zonei] || (!listed && volume[zonei] >= 0))
+            {
+                continue;
+            }
+            patches.append(patchi);
+            zones.append(zonei);
+            if (log_)
+            {
+                Info<< "swimOverset: patch " << pp.name() << " in zone "
+                    << zonei << " cuts holes in the other zones" << endl;
+            }
         }
     }
     bodyPatches_.transfer(patches);
@@ -264,9 +254,14 @@ Foam::swimOversetStencil::bodySurfaces() const
     forAll(bodyPatches_, i)
     {
         const polyPatch& pp = mesh_.boundaryMesh()[bodyPatches_[i]];
-        DynamicList<point>& tri = local[bodyPatchZone_[i]];
+        const label zonei = bodyPatchZone_[i];
+        DynamicList<point>& tri = local[zonei];
         forAll(pp, facei)
         {
+            if (zoneID()[pp.faceCells()[facei]] != zonei)
+            {
+                continue;
+            }
             const face& f = faces[pp.start() + facei];
             const point& c = pp.faceCentres()[facei];
             forAll(f, k)
@@ -607,17 +602,35 @@ Foam::label Foam::swimOversetStencil::searchScratch
     {
         return canonical(celli, p);
     }
+    // No cell contains p: it may lie in a gap between the face planes of
+    // warped cells (snapped cells at a wall). The cell round the nearest
+    // centre that p lies least far outside of, if that is a small part of
+    // its size
+    label least = -1;
+    scalar leastOutside = GREAT;
+    labelHashSet tried;
     for (const label pointi : mesh_.cellPoints()[celli])
     {
         for (const label cellj : mesh_.pointCells()[pointi])
         {
+            if (!tried.insert(cellj))
+            {
+                continue;
+            }
             if (contains(cellj, p))
             {
                 return canonical(cellj, p);
             }
+            label facei;
+            const scalar d = outside(cellj, p, facei)/cellLength(cellj);
+            if (d < leastOutside)
+            {
+                leastOutside = d;
+                least = cellj;
+            }
         }
     }
-    return -1;
+    return leastOutside < gapTolerance ? least : -1;
 }
 
 
