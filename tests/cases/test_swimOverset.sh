@@ -114,8 +114,10 @@ pass "1, 2 and 3 ranks: same donors, weights to 1e-12"
   foamDictionary system/controlDict -entry endTime -set 0.01 > /dev/null
   foamDictionary system/controlDict -entry libs -set "(overset swimOverset)" > /dev/null
   foamDictionary system/fvSchemes -entry oversetInterpolation -set "{ method swimOverset; }" > /dev/null
+  # (symGaussSeidel stalls near 3e-12 for U: converged to that)
   for s in p pFinal '"pcorr.*"' '"U.*"'; do
-      foamDictionary system/fvSolution -entry "solvers/$s/tolerance" -set 1e-15 > /dev/null
+      tol=1e-15; [ "$s" = '"U.*"' ] && tol=1e-11
+      foamDictionary system/fvSolution -entry "solvers/$s/tolerance" -set $tol > /dev/null
       foamDictionary system/fvSolution -entry "solvers/$s/relTol" -set 0 > /dev/null
       foamDictionary system/fvSolution -entry "solvers/$s/maxIter" -set 2000 > /dev/null
   done
@@ -142,8 +144,20 @@ cp -r postProcessing/swimOverset/0.06 "$WORK/swimOverset.0.06"
 rm -rf 0.06 0.07 0.08 0.09 0.1 postProcessing/swimOverset/0.06
 foamDictionary system/controlDict -entry endTime -set 0.06 > /dev/null
 LOGSUFFIX=.restart run overPimpleDyMFoam
-cmp -s postProcessing/swimOverset/0.06/serial "$WORK/swimOverset.0.06/serial" \
-    || fail "restart stencil differs"
+# (the restarted time 0.05 + 5 dt and the uninterrupted 30 dt differ in the
+# last bit, and so do the moved points: the weights may differ by round-off)
+"$SWIMFOAM_PYTHON" - "$WORK" <<'PY' || fail "restart stencil differs"
+import os, shutil, sys, stencilio
+work = sys.argv[1]
+ref = f"{work}/swimOverset.ref"
+os.makedirs(f"{ref}/postProcessing/swimOverset", exist_ok=True)
+shutil.rmtree(f"{ref}/postProcessing/swimOverset/0.06", ignore_errors=True)
+shutil.copytree(f"{work}/swimOverset.0.06", f"{ref}/postProcessing/swimOverset/0.06")
+nAcc, differ, dw = stencilio.compare(stencilio.read_stencils(".", "0.06"),
+                                     stencilio.read_stencils(ref, "0.06"))
+print(f"restart: {nAcc} acceptors, {len(differ)} with other donors, max weight difference {dw:.1e}")
+assert not differ and dw < 1e-12
+PY
 pass "restart from 0.05 gives the same stencil at 0.06"
 
 # Bad input: each stops with an error that names it

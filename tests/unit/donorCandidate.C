@@ -58,6 +58,23 @@ TEST_CASE("donorCandidate: finer, then nearer, then the smaller centre", "[overs
 }
 
 
+TEST_CASE("donorCandidate: a containing cell beats one the acceptor lies outside of", "[overset]")
+{
+    // A finer, nearer cell that does not contain the acceptor (another
+    // processor's gap fallback) loses to the coarser containing one
+    const donorCandidate containing = make(1, 8e-3, 0.05, point(0, 0, 0));
+    donorCandidate outside = make(1, 1e-3, 0.01, point(0.1, 0, 0));
+    outside.outside = 0.05;
+    CHECK(donorCandidate::better(containing, outside));
+    CHECK_FALSE(donorCandidate::better(outside, containing));
+
+    // Of two outside, the less violated, whatever the volume
+    donorCandidate lessOutside = make(1, 8e-3, 0.05, point(0.2, 0, 0));
+    lessOutside.outside = 0.01;
+    CHECK(donorCandidate::better(lessOutside, outside));
+}
+
+
 TEST_CASE("donorCandidate: round-off does not change the choice", "[overset]")
 {
     // Two cells equidistant from the acceptor (it lies on their common
@@ -95,7 +112,8 @@ TEST_CASE("donorCandidate: round-off does not change the choice", "[overset]")
 
 TEST_CASE("donorCandidate: stream round trip", "[overset]")
 {
-    const donorCandidate a = make(2, 1.25e-4, 0.0375, point(1.5, -2.25, 0.125), 17);
+    donorCandidate a = make(2, 1.25e-4, 0.0375, point(1.5, -2.25, 0.125), 17);
+    a.outside = 0.125;
     OStringStream os;
     os << a;
     IStringStream is(os.str());

@@ -22,6 +22,21 @@ bool Foam::donorCandidate::better
         return a.valid() && !b.valid();
     }
 
+    // A containing cell wins; of two others, the less violated
+    if ((a.outside > 0) != (b.outside > 0))
+    {
+        return a.outside <= 0;
+    }
+    if (a.outside > 0)
+    {
+        const scalar oMax = max(a.outside, b.outside);
+        if (mag(a.outside - b.outside) > volumeTolerance*oMax)
+        {
+            return a.outside < b.outside;
+        }
+        return smallerCentre(a, b);
+    }
+
     // Finer wins
     const scalar vMax = max(a.volume, b.volume);
     if (mag(a.volume - b.volume) > volumeTolerance*vMax)
@@ -36,9 +51,20 @@ bool Foam::donorCandidate::better
         return a.distance < b.distance;
     }
 
-    // Then the smaller centre, component by component, to a tolerance of
-    // the same order (the same cell in two decompositions has centres that
-    // differ by round-off)
+    return smallerCentre(a, b);
+}
+
+
+bool Foam::donorCandidate::smallerCentre
+(
+    const donorCandidate& a,
+    const donorCandidate& b
+)
+{
+    // The smaller centre, component by component, to a tolerance of the
+    // same order as the others (the same cell in two decompositions has
+    // centres that differ by round-off)
+    const scalar dMax = max(a.distance, b.distance);
     const scalar tol = distanceTolerance*max(dMax, mag(a.centre) + mag(b.centre));
     for (direction d = 0; d < 3; ++d)
     {
@@ -57,14 +83,16 @@ bool Foam::donorCandidate::operator==(const donorCandidate& b) const
 {
     return
         zone == b.zone && proc == b.proc && cell == b.cell
-     && volume == b.volume && distance == b.distance && centre == b.centre;
+     && volume == b.volume && distance == b.distance && centre == b.centre
+     && outside == b.outside;
 }
 
 
 Foam::Istream& Foam::operator>>(Istream& is, donorCandidate& c)
 {
     is.readBegin("donorCandidate");
-    is >> c.zone >> c.proc >> c.cell >> c.volume >> c.distance >> c.centre;
+    is  >> c.zone >> c.proc >> c.cell >> c.volume >> c.distance >> c.centre
+        >> c.outside;
     is.readEnd("donorCandidate");
     is.check(FUNCTION_NAME);
     return is;
@@ -76,7 +104,7 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const donorCandidate& c)
     os  << token::BEGIN_LIST
         << c.zone << token::SPACE << c.proc << token::SPACE << c.cell
         << token::SPACE << c.volume << token::SPACE << c.distance
-        << token::SPACE << c.centre
+        << token::SPACE << c.centre << token::SPACE << c.outside
         << token::END_LIST;
     os.check(FUNCTION_NAME);
     return os;

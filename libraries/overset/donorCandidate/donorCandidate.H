@@ -10,10 +10,14 @@ Description
     One zone's donor cell for an overset acceptor, and the rule that chooses
     among candidates by geometry alone.
 
-    The rule: the finer donor wins (cell volume smaller by more than the
+    The rule: a cell that contains the acceptor centre wins over one that
+    does not (a cell round the nearest centre that the acceptor lies just
+    outside of, where warped cells leave gaps between their face planes);
+    of two that contain it, the finer (cell volume smaller by more than the
     relative volumeTolerance), then the nearer (distance from the acceptor
     centre to the donor centre shorter by more than distanceTolerance times
-    the larger distance), then the lexicographically smaller donor centre.
+    the larger distance); of two that do not, the one the acceptor lies
+    less far outside of; then the lexicographically smaller donor centre.
     Nothing in it depends on cell numbering or on the decomposition, so a
     serial and a decomposed run choose the same donors. The candidate also
     records where the donor lives (processor, local cell) to build the
@@ -65,6 +69,10 @@ public:
         //- Donor cell centre
         point centre = Zero;
 
+        //- How far the acceptor centre lies outside the donor cell, relative
+        //  to the cell's size (0: inside)
+        scalar outside = 0;
+
 
     // Static data
 
@@ -81,6 +89,13 @@ public:
 
         //- Is a preferred over b? (an invalid candidate loses)
         static bool better(const donorCandidate& a, const donorCandidate& b);
+
+        //- The rule's last step: the smaller centre coordinates
+        static bool smallerCentre
+        (
+            const donorCandidate& a,
+            const donorCandidate& b
+        );
 
         //- Keep the better of two candidates in x
         struct combineOp

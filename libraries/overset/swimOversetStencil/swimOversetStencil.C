@@ -462,6 +462,10 @@ Foam::donorCandidate Foam::swimOversetStencil::candidate
     c.volume = mesh_.cellVolumes()[celli];
     c.centre = mesh_.cellCentres()[celli];
     c.distance = mag(p - c.centre);
+    label facei;
+    const scalar h = cellLength(celli);
+    const scalar d = outside(celli, p, facei);
+    c.outside = d > containTolerance*h ? d/h : 0;
     return c;
 }
 
@@ -536,8 +540,9 @@ Foam::swimOversetStencil::tree(const label zonei)
 {
     const pointField& points = mesh_.points();
     bool moved = !trees_.set(zonei);
-    if (!moved)
+    if (!moved && !treeChecked_[zonei])
     {
+        // Once per update: has the zone moved since its octree was built?
         const pointField& p0 = treePoints_[zonei];
         const labelList& zp = zonePoints_[zonei];
         forAll(zp, i)
@@ -549,6 +554,7 @@ Foam::swimOversetStencil::tree(const label zonei)
             }
         }
     }
+    treeChecked_[zonei] = true;
     if (moved)
     {
         treePoints_[zonei] = pointField(points, zonePoints_[zonei]);
@@ -792,6 +798,7 @@ void Foam::swimOversetStencil::calculate()
         return false;
     };
 
+    treeChecked_ = false;
     List<Map<label>> newLastDonor(nZones_);
     label nTracked = 0;
     PstreamBuffers candBufs(Pstream::commsTypes::nonBlocking);
@@ -1190,6 +1197,7 @@ Foam::swimOversetStencil::swimOversetStencil
     findOversetPatches();
     trees_.setSize(nZones_);
     treePoints_.setSize(nZones_);
+    treeChecked_.setSize(nZones_, false);
     lastDonor_.setSize(nZones_);
 
     // Until the first update: no acceptors (the stencil's size is not the

@@ -154,6 +154,9 @@ private:
             PtrList<indexedOctree<treeDataCell>> trees_;
             List<pointField> treePoints_;
 
+            //- Has this update checked the zone's octree against the points?
+            boolList treeChecked_;
+
             //- Per zone: acceptor (global cell) -> last local donor cell
             List<Map<label>> lastDonor_;
 

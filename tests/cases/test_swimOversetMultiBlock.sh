@@ -1,0 +1,133 @@
+#!/usr/bin/env bash
+# swimFoam's overset stencil with three zones: the tethered foil's background,
+# its moving C-grid block, and a second, static C-grid block shifted by
+# (0.4, 0.2) so that the two blocks overlap and each foil lies partly in the
+# other's block (moveDynamicMesh, 10 steps of the travelling wave):
+# - no orphans; every hole is a cell whose centre lies inside a foil of
+#   another zone and every such cell is a hole (independent crossing-number
+#   test against each foil's outline), in all three zones;
+# - serial, 2 ranks (simple along x) and 3 ranks (along y) give the same
+#   donors for every acceptor and the same weights to 1e-12.
+. "$(dirname "$0")/lib/common.sh"
+tutorial="$SWIM_TOP/tutorials/tethered/undulatingFoil2D"
+
+freshCase "$tutorial" swimOversetMulti
+./Allclean > /dev/null 2>&1 || true
+for e in "adjustTimeStep no" "deltaT 0.002" "endTime 0.02" "writeControl timeStep" \
+         "writeInterval 10" "writeFormat ascii" "writePrecision 17"; do
+    set -- $e
+    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
+done
+foamDictionary system/controlDict -entry functions -set "{}" > /dev/null
+foamDictionary system/controlDict -entry libs -set "(overset swimOverset)" > /dev/null
+foamDictionary system/fvSchemes -entry oversetInterpolation -set \
+    "{ method swimOverset; log true; writeStencil true; checkTracking true; }" > /dev/null
+
+# The background, block 1 (region foil, as the tutorial's Allrun), block 2
+run swimFoilCGrid
+run blockMesh
+nBackground=$(sed -n 's/.*nCells: *\([0-9]*\).*/\1/p' constant/polyMesh/owner | head -1)
+run mergeMeshes . . -addRegion foil -overwrite
+rm -rf constant/foil
+mkdir -p block2/system block2/constant
+cp system/controlDict system/fvSchemes system/fvSolution block2/system/
+LOGSUFFIX=.block2 run swimFoilCGrid --output block2/constant/polyMesh
+run transformPoints -case block2 -translate '(0.4 0.2 0)'
+LOGSUFFIX=.block2 run mergeMeshes . block2 -overwrite
+rm -rf block2 constant/polyMesh/sets
+nCells=$(sed -n 's/.*nCells: *\([0-9]*\).*/\1/p' constant/polyMesh/owner | head -1)
+
+# Zones by cell ranges (mergeMeshes appends the added mesh's cells): zoneID
+# 0, 1, 2 and the cellZone of the moving block 1
+"$SWIMFOAM_PYTHON" - "$nBackground" "$nCells" <<'PY'
+import sys
+nb, n = int(sys.argv[1]), int(sys.argv[2])
+n1 = (n - nb)//2
+zone = [0]*nb + [1]*n1 + [2]*(n - nb - n1)
+header = open("0.orig/zoneID").read().split("internalField")[0]
+rest = open("0.orig/zoneID").read().split("internalField")[1].split(";", 1)[1]
+open("0.orig/zoneID", "w").write(
+    header + f"internalField nonuniform List<scalar> {n}\n(\n" +
+    "\n".join(str(z) for z in zone) + "\n)\n;" + rest)
+labels = " ".join(str(i) for i in range(nb, nb + n1))
+open("system/topoSetDict.multi", "w").write(f"""FoamFile {{ version 2.0; format ascii; class dictionary; object topoSetDict; }}
+actions
+(
+    {{ name foilBlock; type cellSet; action new; source labelToCell; value ({labels}); }}
+    {{ name foilBlock; type cellZoneSet; action new; source setToCellZone; set foilBlock; }}
+);
+""")
+PY
+run topoSet -dict system/topoSetDict.multi
+rm -rf 0 && cp -r 0.orig 0
+base="$WORK/swimOversetMulti.base"
+rm -rf "$base" && cp -r . "$base"
+
+run moveDynamicMesh
+"$SWIMFOAM_PYTHON" - <<'PY' || fail "orphans or untracked donors"
+import re
+rows = [[int(x) for x in re.findall(r"(?:holes|acceptors|orphans|tracked) (\d+)", l)]
+        for l in open("log.moveDynamicMesh") if l.startswith("swimOverset: holes")]
+print(f"{len(rows)} updates; holes/acceptors/orphans/tracked first {rows[0]}, last {rows[-1]}")
+assert len(rows) >= 10 and all(r[2] == 0 for r in rows)
+PY
+pass "three zones, two overlapping blocks: no orphans, tracking = scratch"
+
+run postProcess -func writeCellCentres -time 0.02
+"$SWIMFOAM_PYTHON" - <<'PY' || fail "holes differ from the cells inside the other zones' foils"
+import numpy as np, foamio, stencilio
+types = stencilio.read_scalar_field("0.02/cellTypes")
+zone = stencilio.read_scalar_field("0.02/zoneID").astype(int)
+C = foamio.read_vector_list("0.02/C")
+X = foamio.read_vector_list("0.02/polyMesh/points")
+faces = stencilio.read_faces("constant/polyMesh/faces")
+owner = stencilio.read_label_list("constant/polyMesh/owner")
+start, n = stencilio.patch_range("constant/polyMesh/boundary", "foil")
+zmin = X[:, 2].min()
+expected = np.zeros(len(C), bool)
+for body in (1, 2):
+    edges = []
+    for i in range(start, start + n):
+        if zone[owner[i]] != body:
+            continue
+        back = [p for p in faces[i] if abs(X[p, 2] - zmin) < 1e-9]
+        assert len(back) == 2
+        edges.append(back)
+    e = np.array(edges)
+    a, b = X[e[:, 0], :2], X[e[:, 1], :2]
+    x, y = C[:, 0:1], C[:, 1:2]
+    cond = (a[:, 1] > y) != (b[:, 1] > y)
+    xc = a[:, 0] + (y - a[:, 1])*(b[:, 0] - a[:, 0])/np.where(cond, b[:, 1] - a[:, 1], 1)
+    inside = (np.sum(cond & (xc > x), axis=1) % 2 == 1) & (zone != body)
+    expected |= inside
+    print(f"foil of zone {body}: {len(edges)} wall faces, cells of other zones inside: "
+          + ", ".join(f"zone {z} {np.sum(inside & (zone == z))}" for z in range(3)))
+holes = types == 2
+print(f"holes {holes.sum()} (per zone {[int(np.sum(holes & (zone == z))) for z in range(3)]}), "
+      f"differing from the inside test: {(holes != expected).sum()}")
+assert all(np.sum(holes & (zone == z)) > 0 for z in range(3))
+assert np.array_equal(holes, expected)
+PY
+pass "holes = the cells inside another zone's foil, in all three zones"
+
+for layout in "2 (2 1 1)" "3 (1 3 1)"; do
+    n=${layout%% *}; dirs=${layout#* }
+    rm -rf "$WORK/swimOversetMulti.np$n" && cp -r "$base" "$WORK/swimOversetMulti.np$n"
+    ( cd "$WORK/swimOversetMulti.np$n"
+      foamDictionary system/decomposeParDict -entry numberOfSubdomains -set "$n" > /dev/null
+      foamDictionary system/decomposeParDict -entry coeffs/n -set "$dirs" > /dev/null
+      run decomposePar
+      mpirun -np "$n" moveDynamicMesh -parallel > log.moveDynamicMesh 2>&1 \
+          || { tail -30 log.moveDynamicMesh; fail "moveDynamicMesh on $n ranks"; } )
+done
+"$SWIMFOAM_PYTHON" - "$WORK" <<'PY' || fail "decomposed stencils differ from serial"
+import sys, stencilio
+work = sys.argv[1]
+serial = stencilio.read_stencils(".", "0.02")
+for n in (2, 3):
+    par = stencilio.read_stencils(f"{work}/swimOversetMulti.np{n}", "0.02")
+    nAcc, differ, dw = stencilio.compare(serial, par)
+    print(f"{n} ranks: {nAcc} acceptors, {len(differ)} with other donors, max weight difference {dw:.1e}")
+    assert not differ and dw < 1e-12
+PY
+pass "three zones on 1, 2 and 3 ranks: same donors, weights to 1e-12"
