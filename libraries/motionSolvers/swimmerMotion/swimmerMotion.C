@@ -11,6 +11,7 @@
 #include "Time.H"
 #include "volFields.H"
 #include "twoDPointCorrector.H"
+#include "planarMotionCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -221,6 +222,12 @@ Foam::swimmerMotion::swimmerMotion
     if (twoD.required())
     {
         planeNormal_ = twoD.planeNormal();
+        const planarMotionCheck planar(planeNormal_);
+        planar.checkKinematics
+        (
+            *kinematics_, zonePoints0_, time().startTime().value()
+        );
+        planar.checkDirection(body_->direction(), coeffDict());
     }
 
     const deformationExtent extent(coeffDict());

@@ -72,6 +72,14 @@ Usage
     }
     \endverbatim
 
+    On a 2D mesh the motion must lie in the mesh plane: the kinematics'
+    'vertical' axis is the empty direction and 'longitudinal' lies in the
+    plane (e.g. vertical (0 1 0) for a mesh in the x-z plane; the default
+    (0 0 1) fits the x-y plane). A frame whose motion, or a swimming
+    direction that, has a component along the empty direction is refused
+    at start-up, naming the axis, the empty direction and the entry to
+    change (planarMotionCheck); the frame is not chosen for the user.
+
 SourceFiles
     swimmerMotion.C
 
