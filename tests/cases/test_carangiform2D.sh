@@ -12,12 +12,9 @@ dt=0.005
 freshCase "$tutorial" carangiform2D
 ./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
 solver=$(foamDictionary -entry application -value system/controlDict)
-for e in "adjustTimeStep no" "deltaT $dt" "endTime $(python3 -c "print($steps*$dt)")" \
-         "writeControl timeStep" "writeInterval $((steps/2))" "writePrecision 17" \
-         "startFrom latestTime"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "adjustTimeStep no" "deltaT $dt" "endTime $(python3 -c "print($steps*$dt)")" \
+           "writeControl timeStep" "writeInterval $((steps/2))" "writePrecision 17" \
+           "startFrom latestTime"
 # The wave at full amplitude within the first steps (the tutorial ramps over
 # a period)
 foamDictionary constant/dynamicMeshDict \
@@ -85,19 +82,9 @@ PY
 pass "restart from $half reproduces the body state at $end"
 
 cd "$WORK/carangiform2DParallel"
-run decomposePar
-mpirun -np 2 "$solver" -parallel > "log.$solver.parallel" 2>&1 \
-    || fail "parallel $solver"
-"$SWIMFOAM_PYTHON" - "$WORK/carangiform2D/postProcessing/swimmerMotion/0/body.dat" <<'PY' \
-    || fail "decomposed body velocity differs from serial"
-import sys, numpy as np
-s = np.loadtxt(sys.argv[1])
-p = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert s.shape == p.shape, (s.shape, p.shape)
-du = np.abs(p[:, 2] - s[:, 2]).max()/np.abs(s[:, 2]).max()
-dF = np.abs(p[:, 6] - s[:, 6]).max()/np.abs(s[:, 6]).max()
-print(f"serial vs 2 ranks: body velocity relative difference {du:.2e}, force {dF:.2e}")
-# measured 6e-12 for both with the converged linear solvers
-assert du < 1e-6
-PY
+runDecomposed "$solver"
+# body.dat: speed (column 2) and force (6); measured 6e-12 for both with
+# the converged linear solvers
+compareWithSerial "$WORK/carangiform2D/postProcessing/swimmerMotion/0/body.dat" \
+    postProcessing/swimmerMotion/0/body.dat speed=2:1e-6 force=6:1e-6
 pass "2 ranks: body velocity matches serial"

@@ -21,12 +21,9 @@ blockCells=$(awk '$1 == "rayBlock" && NF >= 3 {print $2; exit}' log.checkMesh)
 pass "mesh: $cells cells, $blockCells in the ray's block; checkMesh OK"
 
 solver=$(foamDictionary -entry application -value system/controlDict)
-for e in "adjustTimeStep no" "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
-         "writeControl timeStep" "writeInterval $steps" "writePrecision 17" \
-         "writeFormat ascii"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "adjustTimeStep no" "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
+           "writeControl timeStep" "writeInterval $steps" "writePrecision 17" \
+           "writeFormat ascii"
 # The fins at 90 % of their amplitude by the last step (the tutorial ramps
 # over half a beat)
 foamDictionary constant/dynamicMeshDict \
@@ -105,22 +102,11 @@ PY
 pass "body state finite; ray surface = closed-form fin deformation + surge displacement"
 
 cd "$WORK/cownoseRayParallel"
-run decomposePar
-mpirun -np 2 "$solver" -parallel > "log.$solver.parallel" 2>&1 \
-    || { tail -20 "log.$solver.parallel"; fail "parallel $solver"; }
-"$SWIMFOAM_PYTHON" - "$WORK/cownoseRay/postProcessing/swimmerMotion/0/body.dat" <<'PY' \
-    || fail "decomposed body history differs from serial"
-import sys, numpy as np
-s = np.loadtxt(sys.argv[1])
-p = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert s.shape == p.shape and np.isfinite(p).all(), (s.shape, p.shape)
-dF = np.abs(p[:, 6] - s[:, 6]).max()/np.abs(s[:, 6]).max()
-du = np.abs(p[:, 2] - s[:, 2]).max()/np.abs(s[:, 2]).max()
-dx = np.abs(p[:, 1] - s[:, 1]).max()/max(np.abs(s[:, 1]).max(), 1e-300)
-print(f"serial vs 2 ranks: force {dF:.2e}, speed {du:.2e}, position {dx:.2e} (relative)")
-# v1912 overset picks donors per processor: forces differ ~5e-4
-# measured: force 5.5e-4, speed 4.9e-4, position 2.6e-3 (of its largest
-# value; the position after the first steps carries the early difference)
-assert dF < 2e-3 and du < 2e-3 and dx < 5e-3
-PY
+runDecomposed "$solver"
+# body.dat: force (column 6), speed (2), position (1). v1912 overset picks
+# donors per processor: forces differ ~5e-4; measured: force 5.5e-4, speed
+# 4.9e-4, position 2.6e-3 (of its largest value; the position after the
+# first steps carries the early difference)
+compareWithSerial "$WORK/cownoseRay/postProcessing/swimmerMotion/0/body.dat" \
+    postProcessing/swimmerMotion/0/body.dat force=6:2e-3 speed=2:2e-3 position=1:5e-3
 pass "2 ranks: body history matches serial"

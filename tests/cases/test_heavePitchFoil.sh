@@ -12,11 +12,8 @@ tutorial="$SWIM_TOP/tutorials/validation/heavePitchFoil"
 
 freshCase "$tutorial" heavePitchFoil
 ./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
-for e in "adjustTimeStep no" "deltaT 0.002" "endTime 0.02" "writeControl timeStep" \
-         "writeInterval 5" "writePrecision 17"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "adjustTimeStep no" "deltaT 0.002" "endTime 0.02" "writeControl timeStep" \
+           "writeInterval 5" "writePrecision 17"
 # a short ramp (0.2 s instead of T/2), so that the few steps move the foil
 # by a visible amount (2.4 % of the full heave and pitch at the last step)
 foamDictionary constant/dynamicMeshDict -entry swimmerMotionCoeffs/kinematics/ramp/duration \
@@ -91,9 +88,7 @@ cp 0.02/polyMesh/points "$WORK/heavePitchFoil.points"
 cp postProcessing/forces/0/force.dat "$WORK/heavePitchFoil.force.dat"
 
 cd "$WORK/heavePitchFoilParallel"
-run decomposePar
-mpirun -np 2 overPimpleDyMFoam -parallel > log.overPimpleDyMFoam.parallel 2>&1 \
-    || fail "parallel overPimpleDyMFoam"
+runDecomposed overPimpleDyMFoam
 run reconstructPar -latestTime
 "$SWIMFOAM_PYTHON" - <<PY || fail "decomposed run differs from serial"
 import numpy as np, foamio

@@ -55,11 +55,8 @@ freshCase "$tutorial" mackerelStrouhalSweep
 ./Allrun -St 0.4 -Re 300 -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
 # 12 fixed steps of 0.004 s (about T/120 = 1/240 s; foamDictionary writes 6
 # digits, so a round step keeps the time names exact)
-for e in "adjustTimeStep no" "deltaT 0.004" "endTime 0.048" \
-         "writeControl timeStep" "writeInterval 6" "writePrecision 17"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "adjustTimeStep no" "deltaT 0.004" "endTime 0.048" \
+           "writeControl timeStep" "writeInterval 6" "writePrecision 17"
 # Converged linear solvers: serial and decomposed then differ only by the
 # overset donors each decomposition picks
 for e in p/tolerance:1e-13 p/relTol:0 pFinal/tolerance:1e-13 pFinal/relTol:0 \
@@ -105,9 +102,7 @@ grep -q "Mesh OK" log.checkMesh || fail "moved mesh fails checkMesh (see $PWD/lo
 pass "moved mesh at $end passes checkMesh"
 
 cd "$WORK/mackerelStrouhalSweepParallel"
-run decomposePar
-mpirun -np 2 overPimpleDyMFoam -parallel > log.overPimpleDyMFoam.parallel 2>&1 \
-    || fail "parallel overPimpleDyMFoam"
+runDecomposed overPimpleDyMFoam
 run reconstructPar -latestTime
 "$SWIMFOAM_PYTHON" - "$WORK/mackerelStrouhalSweep" "$end" <<'PY' \
     || fail "decomposed run differs from serial"
@@ -136,11 +131,8 @@ pass "2 ranks: same points, forces within the overset tolerance"
 # --- St = 0: the rigid body -----------------------------------------------
 freshCase "$tutorial" mackerelStrouhalSweepRigid
 ./Allrun -St 0 -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "St = 0 mesh generation"; }
-for e in "adjustTimeStep no" "deltaT 0.002" "endTime 0.006" "writeControl timeStep" \
-         "writeInterval 3"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "adjustTimeStep no" "deltaT 0.002" "endTime 0.006" "writeControl timeStep" \
+           "writeInterval 3"
 run overPimpleDyMFoam
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "St = 0 moved the body or gave non-finite forces"
 import numpy as np, foamio

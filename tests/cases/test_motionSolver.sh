@@ -44,8 +44,7 @@ numberOfSubdomains 2;
 method simple;
 coeffs { n (2 1 1); }
 DICT
-run decomposePar
-mpirun -np 2 pimpleFoam -parallel > log.pimpleFoam.parallel 2>&1 || fail "parallel pimpleFoam"
+runDecomposed pimpleFoam
 run reconstructPar -latestTime
 "$SWIMFOAM_PYTHON" - <<PY || fail "parallel points differ"
 import numpy as np, foamio

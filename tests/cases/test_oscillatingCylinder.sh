@@ -12,11 +12,8 @@ tutorial="$SWIM_TOP/tutorials/validation/oscillatingCylinder"
 
 freshCase "$tutorial" oscillatingCylinder
 ./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
-for e in "adjustTimeStep no" "deltaT 0.001" "endTime 0.01" "writeControl timeStep" \
-         "writeInterval 5" "writePrecision 17"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "adjustTimeStep no" "deltaT 0.001" "endTime 0.01" "writeControl timeStep" \
+           "writeInterval 5" "writePrecision 17"
 rm -rf "$WORK/oscillatingCylinderParallel"
 cp -r . "$WORK/oscillatingCylinderParallel"
 run overPimpleDyMFoam
@@ -69,9 +66,7 @@ cp 0.01/polyMesh/points "$WORK/oscillatingCylinder.points"
 cp postProcessing/forces/0/force.dat "$WORK/oscillatingCylinder.force.dat"
 
 cd "$WORK/oscillatingCylinderParallel"
-run decomposePar
-mpirun -np 2 overPimpleDyMFoam -parallel > log.overPimpleDyMFoam.parallel 2>&1 \
-    || fail "parallel overPimpleDyMFoam"
+runDecomposed overPimpleDyMFoam
 run reconstructPar -latestTime
 "$SWIMFOAM_PYTHON" - <<PY || fail "decomposed run differs from serial"
 import numpy as np, foamio

@@ -147,8 +147,7 @@ numberOfSubdomains 2;
 method simple;
 coeffs { n (2 1 1); }
 DICT
-run decomposePar
-mpirun -np 2 overSwimFoam -parallel > log.overSwimFoam.parallel 2>&1 || fail "parallel overSwimFoam"
+runDecomposed overSwimFoam
 "$SWIMFOAM_PYTHON" - "$straight" <<'PY' || fail "decomposed body differs from serial"
 import sys
 import numpy as np

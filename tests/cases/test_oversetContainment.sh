@@ -43,10 +43,7 @@ PY
         -add '("liboverset.so" "libswimMotionSolvers.so")' > /dev/null
     foamDictionary constant/dynamicMeshDict -entry swimmerMotionCoeffs/body/type -value \
         | grep -q prescribed || fail "could not prescribe the body"
-    for e in "endTime 4" "writeControl timeStep" "writeInterval 2"; do
-        set -- $e
-        foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-    done
+    setControl "endTime 4" "writeControl timeStep" "writeInterval 2"
 }
 
 # expectStop LOG : the run's log holds the containment stop at t = 3.125

@@ -24,11 +24,8 @@ done
 ./Allrun -meshOnly -frequency 1 -finWaves 2 -speed 0.05 > log.Allrun 2>&1 \
     || { tail log.Allrun; fail "mesh generation"; }
 solver=$(foamDictionary -entry application -value system/controlDict)
-for e in "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
-         "writeInterval $steps" "writePrecision 17"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
+           "writeInterval $steps" "writePrecision 17"
 # Full amplitude within the run
 foamDictionary constant/dynamicMeshDict \
     -entry swimmerMotionCoeffs/kinematics/ramp/duration -set 0.04 > /dev/null
@@ -127,20 +124,11 @@ PY
 pass "forces finite; fin points = closed-form ray rotation; hull and far field still; fin meets hull; no inverted cells"
 
 cd "$WORK/ribbonFinParallel"
-run decomposePar
-mpirun -np 2 "$solver" -parallel > "log.$solver.parallel" 2>&1 \
-    || fail "parallel $solver"
-"$SWIMFOAM_PYTHON" - "$WORK/ribbonFin/postProcessing/swimmerMotion/0/body.dat" <<'PY' \
-    || fail "decomposed force history differs from serial"
-import sys, numpy as np
-s = np.loadtxt(sys.argv[1])
-p = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert s.shape == p.shape and np.isfinite(p).all(), (s.shape, p.shape)
-dF = np.abs(p[:, 6] - s[:, 6]).max()/np.abs(s[:, 6]).max()
-print(f"serial vs 2 ranks: force relative difference {dF:.2e}")
-# one mesh, no overset: the difference is the linear solvers' tolerance
-assert dF < 1e-5
-PY
+runDecomposed "$solver"
+# body.dat: force (column 6); one mesh, no overset: the difference is the
+# linear solvers' tolerance
+compareWithSerial "$WORK/ribbonFin/postProcessing/swimmerMotion/0/body.dat" \
+    postProcessing/swimmerMotion/0/body.dat force=6:1e-5
 pass "2 ranks: force history matches serial"
 
 # The self-propelled variant (selfPropelled/ribbonFin: the same hull, fin
@@ -158,11 +146,8 @@ for e in nxAhead:4 nxFin:12 nxBehind:7 nySide:6 nzBelow:5 nzFin:6 nzAbove:7; do
 done
 ./Allrun -meshOnly -frequency 1 -finWaves 2 > log.Allrun 2>&1 \
     || { tail log.Allrun; fail "mesh generation (self-propelled)"; }
-for e in "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
-         "writeInterval $steps" "writePrecision 17"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
+           "writeInterval $steps" "writePrecision 17"
 foamDictionary constant/dynamicMeshDict \
     -entry swimmerMotionCoeffs/kinematics/ramp/duration -set 0.04 > /dev/null
 run "$solver"

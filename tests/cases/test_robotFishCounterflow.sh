@@ -17,13 +17,10 @@ freshCase "$tutorial" robotFishCounterflow
 ./Allrun -meshOnly -frequency 2 -flow counterflow > log.Allrun 2>&1 \
     || { tail log.Allrun; fail "mesh generation"; }
 solver=$(foamDictionary -entry application -value system/controlDict)
-for e in "adjustTimeStep no" "deltaT $dt" \
-         "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
-         "writeControl timeStep" "writeInterval $steps" "writePrecision 17" \
-         "writeFormat ascii"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "adjustTimeStep no" "deltaT $dt" \
+           "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
+           "writeControl timeStep" "writeInterval $steps" "writePrecision 17" \
+           "writeFormat ascii"
 for e in p/relTol:0 pFinal/relTol:0 p/tolerance:1e-10 pFinal/tolerance:1e-10 \
          pcorr.\*/tolerance:1e-10; do
     foamDictionary system/fvSolution -entry "solvers/${e%%:*}" -set "${e#*:}" > /dev/null
@@ -104,19 +101,9 @@ PY
 pass "body state finite, first force is drag; moved points = closed-form wave + surge"
 
 cd "$WORK/robotFishCounterflowParallel"
-run decomposePar
-mpirun -np 2 "$solver" -parallel > "log.$solver.parallel" 2>&1 \
-    || fail "parallel $solver"
-"$SWIMFOAM_PYTHON" - "$WORK/robotFishCounterflow/postProcessing/swimmerMotion/0/body.dat" <<'PY' \
-    || fail "decomposed body history differs from serial"
-import sys, numpy as np
-s = np.loadtxt(sys.argv[1])
-p = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert s.shape == p.shape and np.isfinite(p).all(), (s.shape, p.shape)
-du = np.abs(p[:, 2] - s[:, 2]).max()/np.abs(s[:, 2]).max()
-dF = np.abs(p[:, 6] - s[:, 6]).max()/np.abs(s[:, 6]).max()
-print(f"serial vs 2 ranks: body velocity relative difference {du:.2e}, force {dF:.2e}")
-# overset donors are chosen per processor in v1912: ~5e-4 at most
-assert du < 2e-3 and dF < 2e-3
-PY
+runDecomposed "$solver"
+# body.dat: speed (column 2) and force (6); overset donors are chosen per
+# processor in v1912: ~5e-4 at most
+compareWithSerial "$WORK/robotFishCounterflow/postProcessing/swimmerMotion/0/body.dat" \
+    postProcessing/swimmerMotion/0/body.dat speed=2:2e-3 force=6:2e-3
 pass "2 ranks: body velocity and force match serial within 2e-3"

@@ -14,11 +14,8 @@ dt=0.005
 freshCase "$tutorial" selfPropelledEel2D
 ./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
 solver=$(foamDictionary -entry application -value system/controlDict)
-for e in "adjustTimeStep no" "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
-         "writeControl timeStep" "writeInterval $((steps/2))" "writePrecision 17"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "adjustTimeStep no" "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
+           "writeControl timeStep" "writeInterval $((steps/2))" "writePrecision 17"
 # The wave at full amplitude after ten steps (the case ramps over a period)
 foamDictionary constant/dynamicMeshDict \
     -entry swimmerMotionCoeffs/kinematics/ramp/duration -set 0.05 > /dev/null
@@ -78,9 +75,7 @@ grep -q "Mesh OK" log.checkMesh || fail "moved mesh fails checkMesh (see $PWD/lo
 pass "moved mesh at $end passes checkMesh"
 
 cd "$WORK/selfPropelledEel2DParallel"
-run decomposePar
-mpirun -np 2 "$solver" -parallel > "log.$solver.parallel" 2>&1 \
-    || fail "parallel $solver"
+runDecomposed "$solver"
 run reconstructPar -latestTime
 "$SWIMFOAM_PYTHON" - "$WORK/selfPropelledEel2D" "$end" <<'PY' \
     || fail "decomposed run differs from serial"

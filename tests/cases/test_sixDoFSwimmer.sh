@@ -12,12 +12,9 @@ dt=0.005
 
 freshCase "$tutorial" sixDoFSwimmer
 ./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
-for e in "adjustTimeStep no" "deltaT $dt" "endTime $(python3 -c "print($steps*$dt)")" \
-         "writeControl timeStep" "writeInterval $((steps/2))" "writePrecision 17" \
-         "startFrom latestTime"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "adjustTimeStep no" "deltaT $dt" "endTime $(python3 -c "print($steps*$dt)")" \
+           "writeControl timeStep" "writeInterval $((steps/2))" "writePrecision 17" \
+           "startFrom latestTime"
 foamDictionary constant/dynamicMeshDict \
     -entry swimmerMotionCoeffs/kinematics/ramp/duration -set 0.05 > /dev/null
 for e in p/tolerance:1e-13 p/relTol:0 pFinal/tolerance:1e-13 pFinal/relTol:0 \
@@ -122,9 +119,7 @@ state "$end/uniform/swimmerBodyState" "$WORK/sixDoFSwimmer.state" \
 pass "restart reproduces the sixDoF body state"
 
 cd "$WORK/sixDoFSwimmerParallel"
-run decomposePar
-mpirun -np 2 overPimpleDyMFoam -parallel > log.overPimpleDyMFoam.parallel 2>&1 \
-    || fail "parallel overPimpleDyMFoam"
+runDecomposed overPimpleDyMFoam
 run reconstructPar -latestTime
 state "$end/uniform/swimmerBodyState" "$WORK/sixDoFSwimmer.state" \
     "2 ranks vs serial" 1e-6 || fail "decomposed body state differs from serial"

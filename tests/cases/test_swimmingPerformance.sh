@@ -197,9 +197,7 @@ numberOfSubdomains 2;
 method simple;
 coeffs { n (2 1 1); }
 DICT
-run decomposePar
-mpirun -np 2 pimpleFoam -parallel > log.pimpleFoam.parallel 2>&1 \
-    || { tail -30 log.pimpleFoam.parallel; fail "parallel pimpleFoam"; }
+runDecomposed pimpleFoam
 [ -s processor1/1/uniform/swimmingPerformance/swimPerf ] || fail "no averaging state on processor1"
 pyCheck "decomposed vs serial" <<PY
 errRows = maxRelDiff(table(steps), table("$straight/" + steps))

@@ -9,11 +9,8 @@ tutorial="$SWIM_TOP/tutorials/tethered/undulatingFoil2D"
 
 freshCase "$tutorial" undulatingFoil
 ./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
-for e in "adjustTimeStep no" "deltaT 0.002" "endTime 0.02" "writeControl timeStep" \
-         "writeInterval 5" "writePrecision 17"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "adjustTimeStep no" "deltaT 0.002" "endTime 0.02" "writeControl timeStep" \
+           "writeInterval 5" "writePrecision 17"
 rm -rf "$WORK/undulatingFoilParallel"
 cp -r . "$WORK/undulatingFoilParallel"
 run overPimpleDyMFoam
@@ -50,9 +47,7 @@ cmp -s 0.02/polyMesh/points "$WORK/undulatingFoil.points" || fail "restart point
 pass "restart from 0.01 reproduces the points at 0.02 bit for bit"
 
 cd "$WORK/undulatingFoilParallel"
-run decomposePar
-mpirun -np 2 overPimpleDyMFoam -parallel > log.overPimpleDyMFoam.parallel 2>&1 \
-    || fail "parallel overPimpleDyMFoam"
+runDecomposed overPimpleDyMFoam
 run reconstructPar -latestTime
 "$SWIMFOAM_PYTHON" - <<PY || fail "decomposed run differs from serial"
 import numpy as np, foamio

@@ -24,3 +24,33 @@ freshCase() {
     cp -r "$1" "$WORK/$2"
     cd "$WORK/$2"
 }
+
+# setControl "KEY VALUE" ... : set entries of the case's system/controlDict
+setControl() {
+    local e
+    for e in "$@"; do
+        foamDictionary system/controlDict -entry "${e%% *}" -set "${e#* }" > /dev/null \
+            || fail "cannot set ${e%% *} in $PWD/system/controlDict"
+    done
+}
+
+# runDecomposed APP [ARGS] : decomposePar, then APP on the ranks of
+# system/decomposeParDict, log in log.APP.parallel
+runDecomposed() {
+    local app=$1; shift
+    run decomposePar
+    local n
+    n=$(foamDictionary -entry numberOfSubdomains -value system/decomposeParDict) \
+        || fail "no numberOfSubdomains in $PWD/system/decomposeParDict"
+    mpirun -np "$n" "$app" -parallel "$@" > "log.$app.parallel" 2>&1 \
+        || { tail -30 "log.$app.parallel" >&2; fail "$app on $n ranks (see $PWD/log.$app.parallel)"; }
+}
+
+# compareWithSerial SERIAL PARALLEL NAME=COLUMN:TOL ... : the decomposed run's
+# table (body.dat, ...) against the serial one's, row by row: for each
+# column, the largest difference relative to the serial column's largest
+# magnitude must stay below TOL (same shape, all finite)
+compareWithSerial() {
+    "$SWIMFOAM_PYTHON" "$SWIM_TOP/tests/cases/lib/compareRuns.py" "$@" \
+        || fail "decomposed run differs from serial ($2 against $1)"
+}
