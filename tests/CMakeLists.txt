@@ -29,3 +29,10 @@ foreach(script ${caseTests})
         ENVIRONMENT "SWIMFOAM_TEST_WORK=${CMAKE_BINARY_DIR}/caseTests"
         TIMEOUT 900)
 endforeach()
+
+# Python tests: swimFoam's Python package (utilities/python), with pytest in
+# swimFoam's environment (foamDictionary, PYTHONPATH)
+add_test(NAME "python: swimfoam"
+    COMMAND bash -c ". '${CMAKE_SOURCE_DIR}/etc/bashrc' && exec \"$SWIMFOAM_PYTHON\" -m pytest -q -p no:cacheprovider '${CMAKE_SOURCE_DIR}/utilities/python/tests'"
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties("python: swimfoam" PROPERTIES TIMEOUT 300)

@@ -1,0 +1,29 @@
+# swimFoam: bio-inspired swimmer simulation on OpenFOAM
+# Copyright (C) 2026 swimFoam developers
+# License: GPL-3.0-or-later (see LICENSE)
+"""Readers of swimFoam's output files and OpenFOAM dictionaries.
+
+    tables      one postProcessing file as columns named by its header
+                (body.dat, swimmingPerformance.dat, cycles.dat, v1912
+                force.dat/moment.dat, swimEstimate's and
+                swimKinematicsPreview's .csv files)
+    series      a postProcessing file joined over the start-time folders
+                of a restarted run (postProcessing/<name>/<t>/<file>)
+    dictionary  entries of OpenFOAM dictionaries read by foamDictionary
+    cycles      time means over full kinematic periods
+
+The scripts in utilities/scripts and the tutorials' Python readers use it;
+etc/bashrc puts utilities/python on PYTHONPATH.
+"""
+
+from .tables import Table, read_table, read_csv, read_quantities
+from .series import segments, join, read_series, body_history
+from .dictionary import Dictionary, foam_dictionary, value, scalar, vector, word
+from .cycles import mean_over, period_means
+
+__all__ = [
+    "Table", "read_table", "read_csv", "read_quantities",
+    "segments", "join", "read_series", "body_history",
+    "Dictionary", "foam_dictionary", "value", "scalar", "vector", "word",
+    "mean_over", "period_means",
+]

@@ -1,0 +1,34 @@
+# swimFoam: bio-inspired swimmer simulation on OpenFOAM
+# Copyright (C) 2026 swimFoam developers
+# License: GPL-3.0-or-later (see LICENSE)
+"""Time means over the kinematic periods of a sampled signal."""
+
+
+def mean_over(ts, values, t0, t1):
+    """Trapezoidal time mean of the samples with t0 <= t <= t1 (nan if
+    fewer than two)."""
+    pairs = [(t, v) for t, v in zip(ts, values) if t0 <= t <= t1]
+    if len(pairs) < 2:
+        return float("nan")
+    area = sum(0.5*(va + vb)*(tb - ta)
+               for (ta, va), (tb, vb) in zip(pairs[:-1], pairs[1:]))
+    return area/(pairs[-1][0] - pairs[0][0])
+
+
+def period_means(ts, values, period):
+    """(start, end, mean) of every full period [n T, (n + 1) T] the samples
+    cover. A history starts one time step after its start time, so a period
+    counts when the samples cover all of it but that first step."""
+    ts = list(ts)
+    values = list(values)
+    if len(ts) < 2:
+        return []
+    first_step = ts[1] - ts[0]
+    means = []
+    n = 0
+    while (n + 1)*period <= ts[-1] + 1e-9*period:
+        t0, t1 = n*period, (n + 1)*period
+        if t0 >= ts[0] - first_step - 1e-9*period:
+            means.append((t0, t1, mean_over(ts, values, t0, t1)))
+        n += 1
+    return means

@@ -1,0 +1,114 @@
+# swimFoam: bio-inspired swimmer simulation on OpenFOAM
+# Copyright (C) 2026 swimFoam developers
+# License: GPL-3.0-or-later (see LICENSE)
+"""Entries of OpenFOAM dictionaries, read by OpenFOAM's foamDictionary.
+
+foamDictionary parses the file as OpenFOAM does (comments, #include,
+$variables, #calc are resolved by OpenFOAM itself), so a script sees the
+value the solver sees. Entries are scoped "a/b/c". It needs OpenFOAM's
+environment (etc/bashrc).
+"""
+
+import shutil
+import subprocess
+
+
+class DictionaryError(RuntimeError):
+    pass
+
+
+def foam_dictionary(path, *args):
+    """The output of foamDictionary path args...; DictionaryError with
+    foamDictionary's message if it fails."""
+    exe = shutil.which("foamDictionary")
+    if exe is None:
+        raise DictionaryError("foamDictionary not found: source swimFoam's "
+                              "etc/bashrc")
+    result = subprocess.run([exe, str(path), *args], capture_output=True,
+                            text=True)
+    if result.returncode != 0:
+        message = " ".join((result.stderr + result.stdout).split())
+        raise DictionaryError("foamDictionary %s %s: %s"
+                              % (path, " ".join(args), message))
+    return result.stdout.strip()
+
+
+def value(path, entry):
+    """The value of an entry as foamDictionary writes it (a string)."""
+    return foam_dictionary(path, "-entry", entry, "-value")
+
+
+def scalar(path, entry):
+    """A scalar entry as a float."""
+    text = value(path, entry)
+    try:
+        return float(text)
+    except ValueError:
+        raise DictionaryError("%s: entry %s is '%s', not a number"
+                              % (path, entry, text)) from None
+
+
+def vector(path, entry):
+    """A vector entry "(x y z)" as a tuple of floats."""
+    text = value(path, entry)
+    try:
+        return tuple(float(v) for v in text.strip("()").split())
+    except ValueError:
+        raise DictionaryError("%s: entry %s is '%s', not a vector"
+                              % (path, entry, text)) from None
+
+
+def word(path, entry):
+    """A word entry as a string."""
+    return value(path, entry)
+
+
+def keywords(path, entry=None):
+    """The keywords of the dictionary (or of its sub-dictionary entry)."""
+    args = ["-keywords"] + (["-entry", entry] if entry else [])
+    return foam_dictionary(path, *args).split()
+
+
+def found(path, entry):
+    """Whether the entry exists."""
+    try:
+        foam_dictionary(path, "-entry", entry)
+    except DictionaryError:
+        return False
+    return True
+
+
+class Dictionary:
+    """One dictionary file, optionally scoped to a sub-dictionary:
+    Dictionary("constant/dynamicMeshDict", "swimmerMotionCoeffs/kinematics")
+    .scalar("frequency")."""
+
+    def __init__(self, path, scope=""):
+        self.path = str(path)
+        self.scope = scope.strip("/")
+
+    def _entry(self, entry):
+        return "%s/%s" % (self.scope, entry) if self.scope else entry
+
+    def sub(self, entry):
+        return Dictionary(self.path, self._entry(entry))
+
+    def value(self, entry):
+        return value(self.path, self._entry(entry))
+
+    def scalar(self, entry, default=None):
+        if default is not None and not self.found(entry):
+            return default
+        return scalar(self.path, self._entry(entry))
+
+    def vector(self, entry):
+        return vector(self.path, self._entry(entry))
+
+    def word(self, entry):
+        return word(self.path, self._entry(entry))
+
+    def found(self, entry):
+        return found(self.path, self._entry(entry))
+
+    def keywords(self):
+        return keywords(self.path, self.scope or None)

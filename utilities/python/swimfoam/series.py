@@ -1,0 +1,74 @@
+# swimFoam: bio-inspired swimmer simulation on OpenFOAM
+# Copyright (C) 2026 swimFoam developers
+# License: GPL-3.0-or-later (see LICENSE)
+"""A postProcessing file joined over the segments of a restarted run.
+
+A run started at time t0 writes postProcessing/<name>/<t0>/<file>. After a
+restart at t_r a new folder <t_r> begins: the earlier segment keeps its rows
+up to t_r (time steps by their time, cycles by their end), its later rows,
+if that run went on past its last write, are superseded by the restart.
+"""
+
+import os
+
+import numpy as np
+
+from .tables import Table, read_table
+
+# The column that orders each swimFoam file's rows in time
+KEYS = {"cycles.dat": "tEnd"}
+
+
+def segments(case, name, filename):
+    """(start time, path) of <file> in every start-time folder of
+    postProcessing/<name>, in time order."""
+    directory = os.path.join(case, "postProcessing", name)
+    found = []
+    if not os.path.isdir(directory):
+        return found
+    for entry in os.listdir(directory):
+        try:
+            start = float(entry)
+        except ValueError:
+            continue
+        path = os.path.join(directory, entry, filename)
+        if os.path.isfile(path):
+            found.append((start, path))
+    return sorted(found)
+
+
+def join(parts, key="time"):
+    """One Table of [(start time, Table)] in time order: each part keeps
+    its rows with key <= the next part's start time."""
+    kept = []
+    for i, (start, table) in enumerate(parts):
+        if i + 1 < len(parts):
+            restart = parts[i + 1][0]
+            table = table.select(
+                table[key] <= restart + 1e-9*max(1.0, abs(restart)))
+        kept.append(table)
+    if not kept:
+        return Table({})
+    names = kept[0].names
+    for table in kept[1:]:
+        if table.names != names:
+            raise ValueError("%s: columns %s differ from %s's %s"
+                             % (table.path, table.names, kept[0].path, names))
+    return Table({n: np.concatenate([t[n] for t in kept]) for n in names},
+                 kept[0].path, kept[0].header)
+
+
+def read_series(case, name, filename, key=None):
+    """postProcessing/<name>/*/<filename> of the case joined in time
+    (key: the ordering column, default time, tEnd for cycles.dat)."""
+    parts = [(start, read_table(path))
+             for start, path in segments(case, name, filename)]
+    if not parts:
+        raise FileNotFoundError(
+            "no postProcessing/%s/<time>/%s in %s" % (name, filename, case))
+    return join(parts, key or KEYS.get(filename, "time"))
+
+
+def body_history(case):
+    """The swimmerMotion body history (body.dat) of the case, joined."""
+    return read_series(case, "swimmerMotion", "body.dat")

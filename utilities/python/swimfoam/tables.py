@@ -1,0 +1,108 @@
+# swimFoam: bio-inspired swimmer simulation on OpenFOAM
+# Copyright (C) 2026 swimFoam developers
+# License: GPL-3.0-or-later (see LICENSE)
+"""One output file as columns named by its own header.
+
+Whitespace tables (body.dat, swimmingPerformance.dat, cycles.dat and
+OpenFOAM's force.dat/moment.dat) name their columns in the last comment
+line before the data: words, each optionally followed by its unit in
+brackets ("time [s]  position [m] ..."); OpenFOAM's forces function object
+groups a vector's components in parentheses ("(total_x total_y total_z)"),
+and its rows write vectors as "(x y z)". Units and parentheses are dropped;
+the words are the column names.
+
+Comma tables (swimEstimate's and swimKinematicsPreview's .csv) name their
+columns in the first line.
+"""
+
+import csv
+import re
+
+import numpy as np
+
+_UNIT = re.compile(r"\[[^\]]*\]")
+
+
+class Table(dict):
+    """Columns (numpy arrays) by name, in the file's order; .path, .header
+    (the comment lines without '#') and len() = the number of rows."""
+
+    def __init__(self, columns, path="", header=()):
+        super().__init__(columns)
+        self.path = path
+        self.header = list(header)
+
+    @property
+    def names(self):
+        return list(self.keys())
+
+    def rows(self):
+        """The number of rows."""
+        return len(next(iter(self.values()))) if self else 0
+
+    def select(self, mask):
+        """The rows where mask is true, as a new Table."""
+        return Table({n: c[mask] for n, c in self.items()}, self.path,
+                     self.header)
+
+    def last(self):
+        """The last row as a dict of floats."""
+        return {n: float(c[-1]) for n, c in self.items()}
+
+
+def column_names(line):
+    """The column names of a header line (without its leading '#')."""
+    return _UNIT.sub(" ", line).replace("(", " ").replace(")", " ").split()
+
+
+def read_table(path):
+    """A whitespace table with a commented header as a Table.
+
+    Rows whose number of values differs from the number of names (a line
+    cut short when a run was killed) are skipped."""
+    header = []
+    names = None
+    rows = []
+    with open(path) as f:
+        for line in f:
+            stripped = line.strip()
+            if not stripped:
+                continue
+            if stripped.startswith("#"):
+                header.append(stripped[1:].strip())
+                if not rows:
+                    names = column_names(stripped[1:])
+                continue
+            values = stripped.replace("(", " ").replace(")", " ").split()
+            if names is None:
+                raise ValueError("%s: no header line names the columns" % path)
+            if len(values) != len(names):
+                continue
+            rows.append([float(v) for v in values])
+    if names is None:
+        raise ValueError("%s: no header line names the columns" % path)
+    data = np.array(rows, dtype=float).reshape(len(rows), len(names))
+    return Table({n: data[:, i] for i, n in enumerate(names)}, path, header)
+
+
+def read_csv(path):
+    """A comma table whose first line names the columns, as a Table of
+    floats (columns that are not numbers stay lists of strings)."""
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        names = [n.strip() for n in next(reader)]
+        rows = [r for r in reader if r]
+    columns = {}
+    for i, name in enumerate(names):
+        values = [r[i] for r in rows]
+        try:
+            columns[name] = np.array([float(v) for v in values])
+        except ValueError:
+            columns[name] = values
+    return Table(columns, path)
+
+
+def read_quantities(path):
+    """A swimEstimate summary ("quantity,value,unit") as {quantity: value}."""
+    table = read_csv(path)
+    return {q: float(v) for q, v in zip(table["quantity"], table["value"])}

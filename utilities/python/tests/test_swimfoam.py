@@ -1,0 +1,207 @@
+# swimFoam: bio-inspired swimmer simulation on OpenFOAM
+# Copyright (C) 2026 swimFoam developers
+# License: GPL-3.0-or-later (see LICENSE)
+"""Tests of the swimfoam package against files in the writers' formats
+with known values (run by ctest as "python: swimfoam")."""
+
+import math
+import os
+
+import numpy as np
+import pytest
+
+import swimfoam
+
+# swimmerMotion::writeBodyRow's header and row layout
+BODY_HEADER = (
+    "# swimmerMotion body history; forces and motion along the swimming"
+    " direction (-1 0 0)\n"
+    "# time [s]  position [m]  speed [m/s]  acceleration [m/s^2]  Fpressure"
+    " [N]  Fviscous [N]  F [N]  couplingIterations  couplingResidual"
+    " [m/s^2]\n")
+BODY_NAMES = ["time", "position", "speed", "acceleration", "Fpressure",
+              "Fviscous", "F", "couplingIterations", "couplingResidual"]
+
+
+def body_row(t):
+    """A row of known values: x = t^2, U = 2 t, a = 2, F = Fp + Fv."""
+    return [t, t*t, 2*t, 2.0, 3*t, -t, 3*t + -t, 3, 1e-7]
+
+
+def write_body(path, times, cut_last=False):
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write(BODY_HEADER)
+        for t in times:
+            f.write(" ".join(repr(v) for v in body_row(t)) + "\n")
+        if cut_last:
+            f.write("%r %r" % (times[-1] + 0.01, 1.0))  # killed mid-line
+
+
+def test_body_columns_by_header(tmp_path):
+    path = str(tmp_path / "body.dat")
+    times = [0.01*k for k in range(1, 11)]
+    write_body(path, times, cut_last=True)
+    table = swimfoam.read_table(path)
+    assert table.names == BODY_NAMES
+    assert table.rows() == 10  # the cut line is left out
+    np.testing.assert_array_equal(table["time"], times)
+    np.testing.assert_array_equal(table["position"], [t*t for t in times])
+    np.testing.assert_array_equal(table["F"],
+                                  table["Fpressure"] + table["Fviscous"])
+    assert "direction (-1 0 0)" in table.header[0]
+
+
+def test_swimming_performance_columns(tmp_path):
+    # swimmingPerformance::writeColumns: a numbered list, then the names
+    path = str(tmp_path / "swimmingPerformance.dat")
+    with open(path, "w") as f:
+        f.write("# swimmingPerformance swimPerf: one row per time step\n"
+                "# rho = 1000 kg/m^3, nu = 1e-06 m^2/s; coefficients ...\n"
+                "# Columns:\n"
+                "#   1  time [s]  time\n"
+                "#   2  x [m]  position of the body along e\n"
+                "#   3  U [m/s]  swimming speed along e\n"
+                "# time x U\n"
+                "0.1\t0.5\t-0.25\n"
+                "0.2\t0.75\t1e-3\n")
+    table = swimfoam.read_table(path)
+    assert table.names == ["time", "x", "U"]
+    assert table["U"][0] == -0.25 and table["U"][1] == 1e-3
+    assert table.last() == {"time": 0.2, "x": 0.75, "U": 1e-3}
+
+
+def test_openfoam_force_file(tmp_path):
+    # v1912 forces::writeIntegratedHeader and its vector rows
+    path = str(tmp_path / "force.dat")
+    with open(path, "w") as f:
+        f.write("# Force\n# CofR                : (0 0 0)\n#\n"
+                "# Time          \t(total_x total_y total_z)\t"
+                "(pressure_x pressure_y pressure_z)\t"
+                "(viscous_x viscous_y viscous_z)\n"
+                "0.5\t(3 2 1)\t(2 1.5 1)\t(1 0.5 0)\n")
+    table = swimfoam.read_table(path)
+    assert table.names[:4] == ["Time", "total_x", "total_y", "total_z"]
+    assert len(table.names) == 10
+    assert table["total_x"][0] == table["pressure_x"][0] + table["viscous_x"][0]
+    assert table["viscous_y"][0] == 0.5
+
+
+def test_restart_segments_joined(tmp_path):
+    # a run from 0 that went on to 0.08 past its last write at 0.05, restarted
+    # at 0.05 (rows from 0.06): the restart supersedes 0.06..0.08
+    case = str(tmp_path)
+    base = os.path.join(case, "postProcessing", "swimmerMotion")
+    write_body(os.path.join(base, "0", "body.dat"),
+               [0.01*k for k in range(1, 9)])
+    write_body(os.path.join(base, "0.05", "body.dat"),
+               [0.05 + 0.01*k for k in range(1, 6)])
+    # a folder that is not a time and one without the file are ignored
+    os.makedirs(os.path.join(base, "notATime"))
+    os.makedirs(os.path.join(base, "1"))
+    history = swimfoam.body_history(case)
+    np.testing.assert_allclose(history["time"],
+                               [0.01*k for k in range(1, 11)], rtol=1e-12)
+    assert np.all(np.diff(history["time"]) > 0)
+    np.testing.assert_allclose(history["speed"], 2*history["time"])
+    assert [s for s, _ in swimfoam.segments(case, "swimmerMotion",
+                                            "body.dat")] == [0, 0.05]
+
+
+def test_cycles_joined_by_their_end(tmp_path):
+    # cycles.dat: the restart at 1 supersedes the cycle [1, 1.5] that the
+    # first segment completed after its last write
+    case = str(tmp_path)
+    for start, cycles in (("0", [(0, 0, 0.5), (1, 0.5, 1), (2, 1, 1.5)]),
+                          ("1", [(2, 1, 1.5), (3, 1.5, 2)])):
+        d = os.path.join(case, "postProcessing", "swimPerf", start)
+        os.makedirs(d)
+        with open(os.path.join(d, "cycles.dat"), "w") as f:
+            f.write("# cycle tStart tEnd U\n")
+            for k, t0, t1 in cycles:
+                f.write("%d %g %g %g\n" % (k, t0, t1, 10*k + float(start)))
+    cycles = swimfoam.read_series(case, "swimPerf", "cycles.dat")
+    assert list(cycles["cycle"]) == [0, 1, 2, 3]
+    assert list(cycles["U"]) == [0, 10, 21, 31]
+
+
+def test_missing_series_names_the_file(tmp_path):
+    with pytest.raises(FileNotFoundError, match="swimmerMotion/<time>/body"):
+        swimfoam.body_history(str(tmp_path))
+
+
+def test_csv_and_summary(tmp_path):
+    curve = tmp_path / "ribbonFin.csv"
+    curve.write_text("slip,speed,efficiency\n0.25,0.075,0.5\n0.5,0.15,0.25\n")
+    table = swimfoam.read_csv(str(curve))
+    assert table.names == ["slip", "speed", "efficiency"]
+    np.testing.assert_array_equal(table["speed"], [0.075, 0.15])
+    summary = tmp_path / "ribbonFinSummary.csv"
+    summary.write_text("quantity,value,unit\nwaveSpeed,0.3,m/s\nslip,0.4,-\n")
+    assert swimfoam.read_quantities(str(summary)) == {"waveSpeed": 0.3,
+                                                      "slip": 0.4}
+
+
+DICT = """FoamFile
+{
+    version 2.0; format ascii; class dictionary; object dynamicMeshDict;
+}
+#include "caseSettings"
+L 0.2;    // variables: a regex reader would not see their values
+swimmerMotionCoeffs
+{
+    kinematics
+    {
+        type        travellingWave;
+        length      $L;
+        /* wavelength 7; (a comment) */
+        wavelength  $lambda;   // lambda [m]
+        frequency   2;
+        direction   (-1 0 0);
+    }
+}
+"""
+
+
+@pytest.fixture
+def dictionary(tmp_path):
+    path = tmp_path / "dynamicMeshDict"
+    path.write_text(DICT)
+    (tmp_path / "caseSettings").write_text("lambda 0.19;\n")
+    return str(path)
+
+
+def test_dictionary_through_foamDictionary(dictionary):
+    k = swimfoam.Dictionary(dictionary, "swimmerMotionCoeffs/kinematics")
+    assert k.word("type") == "travellingWave"
+    assert k.scalar("length") == 0.2
+    assert math.isclose(k.scalar("wavelength"), 0.19, rel_tol=1e-12)
+    assert k.scalar("frequency") == 2
+    assert k.vector("direction") == (-1, 0, 0)
+    assert k.found("frequency") and not k.found("amplitude")
+    assert k.scalar("amplitude", default=0.1) == 0.1
+    assert set(k.keywords()) == {"type", "length", "wavelength", "frequency",
+                                 "direction"}
+
+
+def test_dictionary_errors_name_the_entry(dictionary):
+    k = swimfoam.Dictionary(dictionary, "swimmerMotionCoeffs/kinematics")
+    with pytest.raises(swimfoam.dictionary.DictionaryError, match="amplitude"):
+        k.scalar("amplitude")
+    with pytest.raises(swimfoam.dictionary.DictionaryError,
+                       match="type is 'travellingWave', not a number"):
+        k.scalar("type")
+
+
+def test_period_means_closed_form():
+    # U = 1 + sin(2 pi t/T) sampled from one step after 0: every full
+    # period's mean is 1 (trapezoidal rule exact for a full sine period)
+    T, dt = 0.5, 0.5/200
+    ts = [dt*k for k in range(1, 601)]
+    us = [1 + math.sin(2*math.pi*t/T) for t in ts]
+    means = swimfoam.period_means(ts, us, T)
+    assert [(a, b) for a, b, _ in means] == [(0, 0.5), (0.5, 1.0), (1.0, 1.5)]
+    for _, _, m in means[1:]:
+        assert math.isclose(m, 1, rel_tol=1e-12)
+    # the first period lacks the sample at t = 0 only
+    assert abs(means[0][2] - 1) < 2*dt
