@@ -16,10 +16,8 @@ Usage: plotPreview.py [caseDir]
 """
 
 import base64
-import csv
 import json
 import os
-import re
 import sys
 import xml.etree.ElementTree as ET
 
@@ -28,6 +26,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 from matplotlib.collections import LineCollection
+
+import swimfoam  # swimFoam's utilities/python (etc/bashrc)
 
 phases = (0, 0.25, 0.5, 0.75)       # t/T of the pictures
 sectionXi = 0.25                    # front-view section [m]
@@ -69,22 +69,20 @@ def read_series(directory):
 
 def read_monitors(path):
     """name -> (t, zeta) arrays"""
-    table = {}
-    with open(path) as f:
-        for row in csv.DictReader(f):
-            table.setdefault(row["point"], []).append((float(row["time"]), float(row["z"])))
-    return {name: np.array(v).T for name, v in table.items()}
+    table = swimfoam.read_csv(path)
+    return {name: np.array([[t, z] for t, z, n in
+                            zip(table["time"], table["z"], table["point"])
+                            if n == name]).T
+            for name in dict.fromkeys(table["point"])}
 
 
 def read_kinematics(path):
     """The scalar entries and monitor points of the kinematics dictionary"""
-    text = open(path).read()
-    scalar = lambda key: float(re.search(r"\b%s\s+([-+0-9.eE]+)\s*;" % key, text).group(1))
-    params = {key: scalar(key) for key in
+    kinematics = swimfoam.Dictionary(path, "swimmerMotionCoeffs/kinematics")
+    params = {key: kinematics.scalar(key) for key in
               ("frequency", "chordLength", "span", "chordWaves", "thetaMax", "rootOffset")}
-    points = {m.group(1): np.array(m.group(2).split(), dtype=float) for m in
-              re.finditer(r"\b(\w+)\s+\(([-+0-9.eE ]+)\)\s*;", text)}
-    params["monitors"] = {name: points[name] for name in monitorOrder}
+    params["monitors"] = {name: np.array(kinematics.vector("monitorPoints/" + name))
+                          for name in monitorOrder}
     return params
 
 

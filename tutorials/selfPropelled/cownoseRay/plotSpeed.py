@@ -21,42 +21,14 @@ Usage:
 """
 
 import argparse
-import glob
 import os
-import re
 
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-COLUMNS = ("time", "position", "speed", "acceleration", "Fpressure",
-           "Fviscous", "F", "couplingIterations", "couplingResidual")
-
-
-def read_history(case):
-    paths = glob.glob(os.path.join(case, "postProcessing", "swimmerMotion",
-                                   "*", "body.dat"))
-    if not paths:
-        raise SystemExit("plotSpeed.py: no postProcessing/swimmerMotion/*/"
-                         "body.dat in %s" % case)
-    paths.sort(key=lambda p: float(os.path.basename(os.path.dirname(p))))
-    rows = np.empty((0, len(COLUMNS)))
-    for path in paths:
-        part = np.loadtxt(path, comments="#", ndmin=2)
-        if part.size:
-            rows = np.vstack([rows[rows[:, 0] < part[0, 0]], part])
-    if len(rows) < 2:
-        raise SystemExit("plotSpeed.py: the body history holds no data")
-    return {c: rows[:, i] for i, c in enumerate(COLUMNS)}
-
-
-def value(path, keyword):
-    text = re.sub(r"//.*", "", open(path).read())
-    match = re.search(r"\b%s\s+([-+0-9.eE]+)\s*;" % keyword, text)
-    if not match:
-        raise SystemExit("plotSpeed.py: no '%s' in %s" % (keyword, path))
-    return float(match.group(1))
+import swimfoam  # noqa: E402  (swimFoam's utilities/python, etc/bashrc)
 
 
 def main():
@@ -65,15 +37,22 @@ def main():
     parser.add_argument("--output", default="speed.png")
     args = parser.parse_args()
 
-    motion = os.path.join(args.case, "constant", "dynamicMeshDict")
-    BL = value(motion, "bodyLength")
-    f = value(motion, "frequency")
-    wavelength = value(motion, "chordLength")/value(motion, "chordWaves")
-    nu = value(os.path.join(args.case, "constant", "transportProperties"),
-               "nu")
+    kinematics = swimfoam.Dictionary(
+        os.path.join(args.case, "constant", "dynamicMeshDict"),
+        "swimmerMotionCoeffs/kinematics")
+    BL = kinematics.scalar("bodyLength")
+    f = kinematics.scalar("frequency")
+    wavelength = kinematics.scalar("chordLength")/kinematics.scalar("chordWaves")
+    nu = swimfoam.scalar(
+        os.path.join(args.case, "constant", "transportProperties"), "nu")
     T = 1/f
 
-    h = read_history(args.case)
+    try:
+        h = swimfoam.body_history(args.case)
+    except FileNotFoundError as error:
+        raise SystemExit("plotSpeed.py: %s" % error)
+    if h.rows() < 2:
+        raise SystemExit("plotSpeed.py: the body history holds no data")
     t, u = h["time"], h["speed"]
 
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)

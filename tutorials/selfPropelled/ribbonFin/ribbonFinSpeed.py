@@ -22,37 +22,23 @@ Usage:
 """
 
 import argparse
-import csv
-import glob
 import math
 import os
-import re
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-COLUMNS = ("time", "position", "speed", "acceleration", "Fpressure",
-           "Fviscous", "F", "couplingIterations", "couplingResidual")
+import swimfoam  # noqa: E402  (swimFoam's utilities/python, etc/bashrc)
 
 
 def read_patch_force(case, name):
-    """(time, force along -x) rows of the forces function object 'name'
-    (v1912 force.dat: time, then total, pressure, viscous vectors)."""
-    paths = sorted(glob.glob(os.path.join(case, "postProcessing", name, "*",
-                                          "force.dat")),
-                   key=lambda p: float(os.path.basename(os.path.dirname(p))))
-    rows = []
-    for path in paths:
-        part = []
-        for line in open(path):
-            v = line.replace("(", " ").replace(")", " ").split()
-            if line.startswith("#") or len(v) < 10:
-                continue
-            part.append((float(v[0]), -float(v[1])))
-        if part:
-            rows = [r for r in rows if r[0] < part[0][0]] + part
-    return rows
+    """(time, force along -x) rows of the forces function object 'name'."""
+    parts = swimfoam.segments(case, name, "force.dat")
+    if not parts:
+        return []
+    forces = swimfoam.read_series(case, name, "force.dat")
+    return list(zip(forces["Time"], -forces["total_x"]))
 
 
 def period_mean(rows, t0, t1):
@@ -61,34 +47,26 @@ def period_mean(rows, t0, t1):
     return sum(sel)/len(sel) if sel else float("nan")
 
 
-def value(path, key):
-    text = re.sub(r"//.*", "", open(path).read())
-    return float(re.search(r"\b%s\s+([-+0-9.eE]+)\s*;" % key, text).group(1))
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--case", default=".")
     parser.add_argument("--plot", default="speed.png")
     args = parser.parse_args()
-    f = value(os.path.join(args.case, "constant", "caseSettings"), "frequency")
-    paths = sorted(glob.glob(os.path.join(args.case, "postProcessing",
-                                          "swimmerMotion", "*", "body.dat")),
-                   key=lambda p: float(os.path.basename(os.path.dirname(p))))
-    rows = []
-    for path in paths:
-        part = [dict(zip(COLUMNS, map(float, l.split()))) for l in open(path)
-                if not l.startswith("#") and len(l.split()) == len(COLUMNS)]
-        if part:
-            rows = [r for r in rows if r["time"] < part[0]["time"]] + part
+    settings = swimfoam.Dictionary(
+        os.path.join(args.case, "constant", "caseSettings"))
+    f = settings.scalar("frequency")
+    try:
+        rows = swimfoam.body_history(args.case).records()
+    except FileNotFoundError as error:
+        raise SystemExit("ribbonFinSpeed.py: %s" % error)
     if not rows:
         raise SystemExit("ribbonFinSpeed.py: no body history")
     est = os.path.join(args.case, "postProcessing", "swimEstimate")
-    model = list(csv.DictReader(open(os.path.join(est, "surgeTransient.csv"))))
-    summary = {r["quantity"]: float(r["value"]) for r in
-               csv.DictReader(open(os.path.join(est, "ribbonFinSummary.csv")))}
-    tm = [float(r["time"]) for r in model]
-    um = [float(r["speed"]) for r in model]
+    model = swimfoam.read_csv(os.path.join(est, "surgeTransient.csv"))
+    summary = swimfoam.read_quantities(
+        os.path.join(est, "ribbonFinSummary.csv"))
+    tm = list(model["time"])
+    um = list(model["speed"])
 
     def model_at(t):
         for k in range(1, len(tm)):
@@ -98,16 +76,16 @@ def main():
         return um[-1]
 
     T = 1/f
-    dictPath = os.path.join(args.case, "system", "swimEstimateDict")
-    rho = value(dictPath, "rho")
-    cx = value(dictPath, "Cx")
-    cd = value(dictPath, "hullDragCoefficient")
-    ap = value(dictPath, "hullFrontalArea")
-    lf = value(dictPath, "finLength")
-    hf = value(dictPath, "finHeight")
-    theta = math.radians(value(dictPath, "thetaMax"))
-    waves = value(os.path.join(args.case, "constant", "caseSettings"),
-                  "finWaves")
+    estimate = swimfoam.Dictionary(
+        os.path.join(args.case, "system", "swimEstimateDict"), "ribbonFin")
+    rho = estimate.scalar("rho")
+    cx = estimate.scalar("Cx")
+    cd = estimate.scalar("hullDragCoefficient")
+    ap = estimate.scalar("hullFrontalArea")
+    lf = estimate.scalar("finLength")
+    hf = estimate.scalar("finHeight")
+    theta = math.radians(estimate.scalar("thetaMax"))
+    waves = settings.scalar("finWaves")
     ae = 2*lf*hf*math.sin(theta)
     V = f*lf/waves
     fin = read_patch_force(args.case, "forcesFin")
@@ -135,8 +113,10 @@ def main():
               " robot %.5f N = fin %.5f N + hull %.5f N; m a / F = %.4f"
               % (last["time"], last["speed"], last["acceleration"], last["F"],
                  fin[-1][1], hull[-1][1],
-                 value(os.path.join(args.case, "constant", "dynamicMeshDict"),
-                       "mass")*last["acceleration"]/last["F"]
+                 swimfoam.scalar(
+                     os.path.join(args.case, "constant", "dynamicMeshDict"),
+                     "swimmerMotionCoeffs/body/mass")
+                 * last["acceleration"]/last["F"]
                  if last["F"] else float("nan")))
     print("  model (Cx = its ribbonFin section's): steady speed %.4f m/s, slip"
           " U/V %.3f, St %.3f" % (summary["steadySpeed"],

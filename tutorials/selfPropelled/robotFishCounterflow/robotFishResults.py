@@ -33,72 +33,32 @@ Usage:
 """
 
 import argparse
-import glob
-import math
 import os
-import re
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-BODY_COLUMNS = ("time", "position", "speed", "acceleration", "Fpressure",
-                "Fviscous", "F", "couplingIterations", "couplingResidual")
+import swimfoam  # noqa: E402  (swimFoam's utilities/python, etc/bashrc)
 
 
-def dictionary_value(path, keyword):
-    """The first number given to keyword in an OpenFOAM dictionary file."""
-    text = re.sub(r"//.*", "", open(path).read())
-    match = re.search(r"\b%s\s+([-+0-9.eE]+)\s*;" % keyword, text)
-    if not match:
-        raise SystemExit("robotFishResults.py: no '%s' in %s" % (keyword, path))
-    return float(match.group(1))
-
-
-def segments(case, group, filename):
-    """The paths of a postProcessing file in time order of the segments."""
-    paths = glob.glob(os.path.join(case, "postProcessing", group, "*",
-                                   filename))
-    return sorted(paths,
-                  key=lambda p: float(os.path.basename(os.path.dirname(p))))
-
-
-def read_rows(path, names=None):
-    """Rows of a whitespace table as dicts; names: the last comment line."""
-    rows = []
-    header = None
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                header = line[1:].split()
-                continue
-            values = line.split()
-            cols = names or header
-            if not values or cols is None or len(values) != len(cols):
-                continue
-            rows.append(dict(zip(cols, (float(v) for v in values))))
-    return rows
-
-
-def joined(case, group, filename, key, names=None):
-    """The segments' rows joined: a later segment overrides from its start."""
-    rows = []
-    for path in segments(case, group, filename):
-        part = read_rows(path, names)
-        if part:
-            rows = [r for r in rows if r[key] < part[0][key]] + part
-    return rows
+def joined(case, name, filename):
+    """The rows (dicts) of a postProcessing file joined over the restart
+    segments; [] if the case has none."""
+    if not swimfoam.segments(case, name, filename):
+        return []
+    return swimfoam.read_series(case, name, filename).records()
 
 
 def analyse(case):
     """The summary of one case as a dict."""
     settings = os.path.join(case, "constant", "caseSettings")
-    f = dictionary_value(settings, "frequency")
-    uc = dictionary_value(settings, "inflowSpeed")
-    bl = dictionary_value(os.path.join(case, "constant", "dynamicMeshDict"),
-                          "length")
-    body = joined(case, "swimmerMotion", "body.dat", "time", BODY_COLUMNS)
-    cycles = joined(case, "swimPerf", "cycles.dat", "tStart")
+    f = swimfoam.scalar(settings, "frequency")
+    uc = swimfoam.scalar(settings, "inflowSpeed")
+    bl = swimfoam.scalar(os.path.join(case, "constant", "dynamicMeshDict"),
+                         "swimmerMotionCoeffs/kinematics/length")
+    body = joined(case, "swimmerMotion", "body.dat")
+    cycles = joined(case, "swimPerf", "cycles.dat")
     if not body:
         raise SystemExit("robotFishResults.py: no body history in %s" % case)
     result = {"case": os.path.basename(os.path.abspath(case)), "f": f,

@@ -19,7 +19,7 @@ Commands:
         three flow-through times of the body)
     row CASE ST
         print the sweep.dat row of a finished run (the last complete cycle
-        of postProcessing/swimPerf/0/cycles.dat)
+        of postProcessing/swimPerf/<time>/cycles.dat, restarts joined)
     crossing SWEEP_DAT
         print St* (the linear zero of the cycle-mean net force between the
         first two St of opposite sign) or "none"; exit status 1 for none
@@ -38,6 +38,8 @@ checks on a synthetic sweep.
 import math
 import os
 import sys
+
+import swimfoam  # swimFoam's utilities/python (etc/bashrc)
 
 LENGTH = 1.0                # L [m]
 SPEED = 1.0                 # U [m/s]
@@ -95,41 +97,25 @@ def interpolate_at(st, values, i, st_star):
     return values[i - 1] + w*(values[i] - values[i - 1])
 
 
-def read_columns(path):
-    """Rows of a swimmingPerformance file as dicts named by its header."""
-    names, rows = None, []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                words = line[1:].split()
-                if words and words[0] in ("time", "cycle"):
-                    names = words
-                continue
-            values = line.split()
-            if names and len(values) == len(names):
-                rows.append(dict(zip(names, map(float, values))))
-    return rows
-
-
 def read_sweep(path):
-    """sweep.dat as a dict of column lists."""
-    data = {name: [] for name in COLUMNS}
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#") or not line.split():
-                continue
-            for name, value in zip(COLUMNS, line.split()):
-                data[name].append(float(value))
-    return data
+    """sweep.dat as a dict of column lists (columns named by its header)."""
+    table = swimfoam.read_table(path)
+    missing = [name for name in COLUMNS if name not in table]
+    if missing:
+        raise SystemExit("sweepTools.py: %s has no column %s"
+                         % (path, " ".join(missing)))
+    return {name: list(map(float, table[name])) for name in COLUMNS}
 
 
 def row(case, st):
     """The sweep.dat row of a finished run at st."""
-    cycles = read_columns(os.path.join(
-        case, "postProcessing", "swimPerf", "0", "cycles.dat"))
-    if not cycles:
+    try:
+        cycles = swimfoam.read_series(case, "swimPerf", "cycles.dat")
+    except FileNotFoundError as error:
+        raise SystemExit("sweepTools.py: %s" % error)
+    if not cycles.rows():
         raise SystemExit("sweepTools.py: no complete cycle in %s" % case)
-    last = cycles[-1]
+    last = cycles.last()
     values = {"St": st, "f": frequency(st), "slip": slip(st)}
     for name, column in CYCLE_NAMES.items():
         values[name] = last[column]
@@ -176,9 +162,8 @@ def summary(sweep_path, re, ebt_csv=None):
             % at["etaFroude"],
         ]
         if ebt_csv:
-            with open(ebt_csv) as f:
-                header = f.readline().strip().split(",")
-                values = dict(zip(header, map(float, f.readline().split(","))))
+            values = {name: column[0] for name, column
+                      in swimfoam.read_csv(ebt_csv).items()}
             lines += [
                 "| elongated-body theory eta_EBT = (1 + U/V)/2 | %.4f |"
                 % values["etaEBT"],

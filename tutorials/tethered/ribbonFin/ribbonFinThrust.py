@@ -31,17 +31,14 @@ Usage:
 """
 
 import argparse
-import glob
 import math
 import os
-import re
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-BODY_COLUMNS = ("time", "position", "speed", "acceleration", "Fpressure",
-                "Fviscous", "F", "couplingIterations", "couplingResidual")
+import swimfoam  # noqa: E402  (swimFoam's utilities/python, etc/bashrc)
 
 RHO = 1000.0            # water [kg/m^3], the motion solver's rhoInf
 FIN_LENGTH = 0.30       # Lf [m]
@@ -50,55 +47,22 @@ THETA_MAX = 30.0        # [deg]
 SWEPT_AREA = 2*FIN_LENGTH*FIN_HEIGHT*math.sin(math.radians(THETA_MAX))
 
 
-def dictionary_value(path, keyword):
-    """The first number given to keyword in an OpenFOAM dictionary file."""
-    text = re.sub(r"//.*", "", open(path).read())
-    match = re.search(r"\b%s\s+([-+0-9.eE]+)\s*;" % keyword, text)
-    if not match:
-        raise SystemExit("ribbonFinThrust.py: no '%s' in %s" % (keyword, path))
-    return float(match.group(1))
-
-
 def read_history(case):
-    """The body history rows, every start time's segment joined."""
-    paths = glob.glob(os.path.join(case, "postProcessing", "swimmerMotion",
-                                   "*", "body.dat"))
-    paths.sort(key=lambda p: float(os.path.basename(os.path.dirname(p))))
-    rows = []
-    for path in paths:
-        part = []
-        for line in open(path):
-            values = line.split()
-            if line.startswith("#") or len(values) != len(BODY_COLUMNS):
-                continue
-            part.append(dict(zip(BODY_COLUMNS, map(float, values))))
-        if part:
-            rows = [r for r in rows if r["time"] < part[0]["time"]] + part
-    return rows
+    """The body history rows (dicts), every start time's segment joined."""
+    if not swimfoam.segments(case, "swimmerMotion", "body.dat"):
+        return []
+    return swimfoam.body_history(case).records()
 
 
 def read_patch_force(case, name):
     """Rows of (time, force along -x, its pressure and viscous parts) from
-    the forces function object 'name' (v1912 force.dat: time, then the
-    total, pressure and viscous vectors in brackets), segments joined."""
-    paths = glob.glob(os.path.join(case, "postProcessing", name, "*",
-                                   "force.dat"))
-    paths.sort(key=lambda p: float(os.path.basename(os.path.dirname(p))))
-    rows = []
-    for path in paths:
-        part = []
-        for line in open(path):
-            if line.startswith("#"):
-                continue
-            values = line.replace("(", " ").replace(")", " ").split()
-            if len(values) < 10:
-                continue
-            v = list(map(float, values[:10]))
-            part.append({"time": v[0], "F": -v[1], "Fpressure": -v[4],
-                         "Fviscous": -v[7]})
-        if part:
-            rows = [r for r in rows if r["time"] < part[0]["time"]] + part
-    return rows
+    the forces function object 'name', segments joined."""
+    if not swimfoam.segments(case, name, "force.dat"):
+        return []
+    forces = swimfoam.read_series(case, name, "force.dat")
+    return [{"time": t, "F": -f, "Fpressure": -p, "Fviscous": -v}
+            for t, f, p, v in zip(forces["Time"], forces["total_x"],
+                                  forces["pressure_x"], forces["viscous_x"])]
 
 
 def mean_over(rows, key, t0, t1):
@@ -114,9 +78,9 @@ def mean_over(rows, key, t0, t1):
 
 def analyse(case, average):
     settings = os.path.join(case, "constant", "caseSettings")
-    f = dictionary_value(settings, "frequency")
-    waves = dictionary_value(settings, "finWaves")
-    u = dictionary_value(settings, "inletSpeed")
+    f = swimfoam.scalar(settings, "frequency")
+    waves = swimfoam.scalar(settings, "finWaves")
+    u = swimfoam.scalar(settings, "inletSpeed")
     period = 1/f
     rows = read_history(case)
     nan = float("nan")

@@ -17,41 +17,19 @@ Appends "St C_T C_P eta" to --append FILE (Allvalidate's sweep) and draws the
 force and power history with --plot FILE.
 """
 import argparse
-import glob
 import os
-import re
 import sys
 
-import numpy as np
+import swimfoam  # swimFoam's utilities/python (etc/bashrc)
 
 
-def dict_value(path, key):
-    text = re.sub(r"//.*", "", open(path).read())
-    m = re.search(r"\b%s\s+([-+0-9.eE]+)\s*;" % key, text)
-    if not m:
-        sys.exit("foilCycle.py: %s not found in %s" % (key, path))
-    return float(m.group(1))
-
-
-def read_table(pattern):
-    """Columns by name of the swimmingPerformance files matching pattern."""
-    files = sorted(glob.glob(pattern), key=lambda f: float(f.split(os.sep)[-2]))
-    if not files:
-        sys.exit("foilCycle.py: no " + pattern)
-    names, rows = None, []
-    for f in files:
-        cols = []
-        for line in open(f):
-            m = re.match(r"#\s+(\d+)\s+(\S+)\s+\[", line)
-            if m:
-                cols.append(m.group(2))
-            elif not line.startswith("#") and line.strip():
-                rows.append([float(x) for x in line.split()])
-        names = names or cols
-    # the cycle quantities repeat some signal names (CT, CD, CF): keep the
-    # last occurrence, the cycle's own
-    index = {n: i for i, n in enumerate(names)}
-    return index, np.array(rows)
+def read_series(case, filename):
+    """Columns by name of postProcessing/swimPerf/<time>/filename, the
+    segments of a restarted run joined."""
+    try:
+        return swimfoam.read_series(case, "swimPerf", filename)
+    except FileNotFoundError as error:
+        sys.exit("foilCycle.py: %s" % error)
 
 
 def main():
@@ -61,35 +39,38 @@ def main():
     ap.add_argument("--append")
     args = ap.parse_args()
 
-    dmd = os.path.join(args.case, "constant/dynamicMeshDict")
-    f = dict_value(dmd, "frequency")
-    h0 = dict_value(dmd, "heaveAmplitude")
-    theta0 = dict_value(dmd, "pitchAmplitude")
-    cd = os.path.join(args.case, "system/controlDict")
-    U = dict_value(cd, "freeStreamSpeed")
-    area = dict_value(cd, "area")
-    rho = dict_value(cd, "rhoInf")
+    kinematics = swimfoam.Dictionary(
+        os.path.join(args.case, "constant/dynamicMeshDict"),
+        "swimmerMotionCoeffs/kinematics")
+    f = kinematics.scalar("frequency")
+    h0 = kinematics.scalar("heaveAmplitude")
+    theta0 = kinematics.scalar("pitchAmplitude")
+    perf = swimfoam.Dictionary(os.path.join(args.case, "system/controlDict"),
+                               "functions/swimPerf")
+    U = perf.scalar("freeStreamSpeed")
+    area = perf.scalar("coefficients/area")
+    rho = perf.scalar("rhoInf")
     St = 2*f*h0/U
     q = 0.5*rho*U**2*area
 
-    ci, cyc = read_table(os.path.join(args.case, "postProcessing/swimPerf/*/cycles.dat"))
-    if cyc.size == 0:
+    cyc = read_series(args.case, "cycles.dat").records()
+    if not cyc:
         sys.exit("foilCycle.py: no complete cycle in cycles.dat")
     last = cyc[-1]
-    F, Pin = last[ci["F"]], last[ci["Pin"]]
+    F, Pin = last["F"], last["Pin"]
     CT, CP = F/q, Pin/(q*U)
     eta = F*U/Pin if Pin > 0 else float("nan")
     print("heavePitchFoil: St = %.3f (f = %.5g Hz, h0 = %.3g c, theta0 = %.2f deg), "
           "%d complete cycles; the last, [%.4g, %.4g] s:"
-          % (St, f, h0, theta0, len(cyc), last[ci["tStart"]], last[ci["tEnd"]]))
+          % (St, f, h0, theta0, len(cyc), last["tStart"], last["tEnd"]))
     print("    <F> = %.5g N (pressure %.5g, viscous %.5g), <P_in> = %.5g W"
-          % (F, last[ci["Fp"]], last[ci["Fv"]], Pin))
+          % (F, last["Fp"], last["Fv"], Pin))
     print("    C_T = %.4f, C_P = %.4f, eta = %.4f, trailing-edge St = %.3f"
-          % (CT, CP, eta, last[ci["St"]]))
+          % (CT, CP, eta, last["St"]))
     if len(cyc) > 1:
         prev = cyc[-2]
         print("    previous cycle: C_T = %.4f, eta = %.4f"
-              % (prev[ci["F"]]/q, prev[ci["F"]]*U/prev[ci["Pin"]]))
+              % (prev["F"]/q, prev["F"]*U/prev["Pin"]))
     if args.append:
         with open(args.append, "a") as out:
             out.write("%.4f %.6f %.6f %.6f\n" % (St, CT, CP, eta))
@@ -98,13 +79,12 @@ def main():
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        si, sig = read_table(os.path.join(args.case,
-                                          "postProcessing/swimPerf/*/swimmingPerformance.dat"))
-        t = sig[:, si["time"]]*f
+        sig = read_series(args.case, "swimmingPerformance.dat")
+        t = sig["time"]*f
         fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-        a1.plot(t, sig[:, si["F"]]/q, "k-", lw=1, label="net force (thrust > 0)")
-        a1.plot(t, sig[:, si["Fp"]]/q, "b-", lw=0.7, label="pressure")
-        a1.plot(t, sig[:, si["Fv"]]/q, "g-", lw=0.7, label="viscous")
+        a1.plot(t, sig["F"]/q, "k-", lw=1, label="net force (thrust > 0)")
+        a1.plot(t, sig["Fp"]/q, "b-", lw=0.7, label="pressure")
+        a1.plot(t, sig["Fv"]/q, "g-", lw=0.7, label="viscous")
         a1.axhline(CT, color="r", ls="--", lw=1, label="last-cycle mean C_T = %.3f" % CT)
         a1.set_ylabel(r"$F/(\rho U^2 c s/2)$")
         a1.set_ylim(-3, 6)
@@ -112,7 +92,7 @@ def main():
         a1.grid(alpha=0.3)
         a1.set_title("heaving and pitching NACA 0012, St = %.2f, h0/c = %.2f, "
                      r"$\theta_0$ = %.1f$^\circ$" % (St, h0, theta0))
-        a2.plot(t, sig[:, si["Pin"]]/(q*U), "k-", lw=1, label="input power")
+        a2.plot(t, sig["Pin"]/(q*U), "k-", lw=1, label="input power")
         a2.axhline(CP, color="r", ls="--", lw=1,
                    label=r"last-cycle mean C_P = %.3f, $\eta$ = %.2f" % (CP, eta))
         a2.set_ylabel(r"$P_{in}/(\rho U^3 c s/2)$")

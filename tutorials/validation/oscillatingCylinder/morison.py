@@ -17,44 +17,27 @@ referenceData.dat.
     morison.py [--periods NFIT] [--plot forces.png] [--table validation.md] [--check]
 """
 import argparse
-import glob
 import math
 import os
-import re
 import sys
 
 import numpy as np
+
+import swimfoam  # swimFoam's utilities/python (etc/bashrc)
 
 D = 1.0         # cylinder diameter [m]
 RHO = 1.0       # density of the force function object [kg/m^3]
 
 
-def dict_value(path, key):
-    """The scalar value of 'key value;' in an OpenFOAM dictionary file."""
-    text = re.sub(r"//.*", "", open(path).read())
-    m = re.search(r"\b%s\s+([-+0-9.eE]+)\s*;" % key, text)
-    if not m:
-        sys.exit("morison.py: %s not found in %s" % (key, path))
-    return float(m.group(1))
-
-
 def read_forces(case):
-    """Time, (total, pressure, viscous) x-force of every forces/*/force.dat."""
-    files = sorted(glob.glob(os.path.join(case, "postProcessing/forces/*/force.dat")),
-                   key=lambda f: float(f.split(os.sep)[-2]))
-    if not files:
-        sys.exit("morison.py: no postProcessing/forces/*/force.dat in " + case)
-    rows = []
-    for f in files:
-        for line in open(f):
-            if line.startswith("#") or not line.strip():
-                continue
-            v = [float(x) for x in line.replace("(", " ").replace(")", " ").split()]
-            rows.append((v[0], v[1], v[4], v[7]))
-    a = np.array(rows)
-    # a restart repeats nothing but may overlap: keep the last value of a time
-    _, idx = np.unique(a[::-1, 0], return_index=True)
-    return a[::-1][idx]
+    """Time, (total, pressure, viscous) x-force of forces/<time>/force.dat,
+    the segments of a restarted run joined."""
+    try:
+        forces = swimfoam.read_series(case, "forces", "force.dat")
+    except FileNotFoundError as error:
+        sys.exit("morison.py: %s" % error)
+    return np.column_stack([forces["Time"], forces["total_x"],
+                            forces["pressure_x"], forces["viscous_x"]])
 
 
 def harmonic(t, f, omega):
@@ -87,9 +70,10 @@ def main():
     args = ap.parse_args()
 
     dmd = os.path.join(args.case, "constant/dynamicMeshDict")
-    f = dict_value(dmd, "frequency")
-    A = dict_value(dmd, "heaveAmplitude")
-    nu = dict_value(os.path.join(args.case, "constant/transportProperties"), "nu")
+    kinematics = swimfoam.Dictionary(dmd, "swimmerMotionCoeffs/kinematics")
+    f = kinematics.scalar("frequency")
+    A = kinematics.scalar("heaveAmplitude")
+    nu = swimfoam.scalar(os.path.join(args.case, "constant/transportProperties"), "nu")
     omega = 2*math.pi*f
     T = 1/f
     Umax = A*omega

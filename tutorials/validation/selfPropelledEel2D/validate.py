@@ -5,7 +5,8 @@
 """Compare a finished selfPropelledEel2D run with Carling et al. (1998).
 
 Reads the swimmingPerformance output of the run,
-postProcessing/swimPerf/0/{swimmingPerformance,cycles}.dat, and the
+postProcessing/swimPerf/<time>/{swimmingPerformance,cycles}.dat (restart
+segments joined), and the
 published values and tolerances of referenceData.dat, and for the last
 complete body-wave period computes
 
@@ -34,22 +35,7 @@ import math
 import os
 import sys
 
-
-def read_columns(path):
-    """Rows of a swimmingPerformance file as dicts, named by its last
-    commented header line."""
-    names, rows = None, []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("#"):
-                words = line[1:].split()
-                if words and words[0] in ("time", "cycle"):
-                    names = words
-                continue
-            values = line.split()
-            if names and len(values) == len(names):
-                rows.append(dict(zip(names, map(float, values))))
-    return rows
+import swimfoam  # swimFoam's utilities/python (etc/bashrc)
 
 
 def read_reference(path):
@@ -104,10 +90,12 @@ def main():
     reference = read_reference(args.reference or os.path.join(
         os.path.dirname(os.path.abspath(__file__)), "referenceData.dat"))
 
-    folder = os.path.join(args.case, "postProcessing", "swimPerf", "0")
+    folder = os.path.join(args.case, "postProcessing", "swimPerf")
     try:
-        steps = read_columns(os.path.join(folder, "swimmingPerformance.dat"))
-        cycles = read_columns(os.path.join(folder, "cycles.dat"))
+        steps = swimfoam.read_series(args.case, "swimPerf",
+                                     "swimmingPerformance.dat").records()
+        cycles = swimfoam.read_series(args.case, "swimPerf",
+                                      "cycles.dat").records()
     except OSError as error:
         print("validate.py: %s" % error, file=sys.stderr)
         return 2

@@ -15,8 +15,8 @@ import numpy as np
 
 from .tables import Table, read_table
 
-# The column that orders each swimFoam file's rows in time
-KEYS = {"cycles.dat": "tEnd"}
+# The column that orders a file's rows in time, where it is not "time"
+KEYS = {"cycles.dat": "tEnd", "force.dat": "Time", "moment.dat": "Time"}
 
 
 def segments(case, name, filename):
@@ -60,7 +60,7 @@ def join(parts, key="time"):
 
 def read_series(case, name, filename, key=None):
     """postProcessing/<name>/*/<filename> of the case joined in time
-    (key: the ordering column, default time, tEnd for cycles.dat)."""
+    (key: the ordering column; default from KEYS, else time)."""
     parts = [(start, read_table(path))
              for start, path in segments(case, name, filename)]
     if not parts:

@@ -45,6 +45,11 @@ class Table(dict):
         return Table({n: c[mask] for n, c in self.items()}, self.path,
                      self.header)
 
+    def records(self):
+        """The rows as a list of dicts of floats."""
+        names = self.names
+        return [dict(zip(names, map(float, r))) for r in zip(*self.values())]
+
     def last(self):
         """The last row as a dict of floats."""
         return {n: float(c[-1]) for n, c in self.items()}
