@@ -10,10 +10,13 @@
 #   - elongatedBody: mackerel a(1) = 0.1, a'(1) = 0.24, lambda = 0.285, L = 0.3
 #     -> alpha = 0.285 0.24/(2 pi 0.03) = 0.362873; eta_EBT = (1 + b)/2,
 #     eta_EBT2 = eta_EBT - alpha^2 b^2/(2 (1 + b));
-#   - ribbonFin: V = 1 0.15 = 0.15 m/s, Ae = 2 0.3 0.077 sin 30 = 0.0231 m^2,
-#     A_pp = 0.077 m, T(0) = 1/2 0.5 1000 0.0231 0.15^2 = 0.1299375 N,
-#     U/V = 1/(1 + sqrt(0.0079639 0.4/(0.0231 0.5))) = 0.655664,
-#     U = 0.0983495 m/s, St = 0.077/U = 0.782922;
+#   - ribbonFin (the robot of seed 004 Fig. 8b): V = 1 0.3 = 0.3 m/s,
+#     Ae = 2 0.3 0.077 sin 30 = 0.0231 m^2, A_pp = 0.077 m,
+#     T(0) = 1/2 0.5 1000 0.0231 0.3^2 = 0.51975 N,
+#     U/V = 1/(1 + sqrt(0.0079639 0.76/(0.0231 0.5))) = 0.580080,
+#     U = 0.174024 m/s, St = 0.077/U = 0.442468; the lateral power
+#     P_lat,rms (seed 004 Eqs. 10-15) by numpy, element by element;
+#     eta = T U/(T U + P_lat,rms) peaks at U/V = 1/3;
 #   - swimmingNumber: Sw = 2 pi 2 0.03 0.3/1e-6 = 113097.3, Re = Sw/(0.3 pi)
 #     = 120000, U = 0.4 m/s, k = 2.4e-5, omega = 0.425918, epsilon =
 #     9.19982e-7, Cf = 0.026 Re^(-1/7) = 0.00489076, y = 5.05553e-5 m;
@@ -56,8 +59,9 @@ LOGSUFFIX=.constant run swimEstimate -dict constantThrustDict \
     -outputDir postProcessing/constantThrust
 
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "see the messages above"
-import csv, math, re, sys
+import math, re, sys
 import numpy as np
+import swimfoam
 
 failures = []
 def check(ok, msg):
@@ -78,15 +82,13 @@ def printed(label):
     return float(m.group(1)) if m else float("nan")
 
 def table(path):
-    with open(path) as f:
-        rows = list(csv.reader(f))
-    return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
+    t = swimfoam.read_csv(path)
+    return t.names, np.column_stack(list(t.values()))
 
 def summary(path):
-    with open(path) as f:
-        rows = list(csv.reader(f))
-    check(rows[0] == ["quantity", "value", "unit"], "%s: header %s" % (path, rows[0]))
-    return {r[0]: float(r[1]) for r in rows[1:]}
+    check(swimfoam.read_csv(path).names == ["quantity", "value", "unit"],
+          "%s: header" % path)
+    return swimfoam.read_quantities(path)
 
 # ---- elongatedBody ----------------------------------------------------------
 alpha = 0.285*0.24/(2*math.pi*0.3*0.1)
@@ -103,70 +105,66 @@ check(m and abs(float(m.group(1)) - (1 - alpha**2/4)) < 1e-6, "printed eta_EBT2(
 print("elongatedBody: alpha = %.6f, eta_EBT2(1) = %.6f" % (alpha, 1 - alpha**2/4))
 
 # ---- ribbonFin --------------------------------------------------------------
-rho, Lf, Hf, th, f, lam = 1000.0, 0.30, 0.077, math.radians(30), 1.0, 0.15
-Cx, Cy, Ca, Ap, CD = 0.5, 1.5, 1.0, 0.0079639, 0.4
+rho, Lf, Hf, th, f, lam = 1000.0, 0.30, 0.077, math.radians(30), 1.0, 0.30
+Cx, Cy, Ca, Ap, CD = 0.5, 0.5, 1.0, 0.0079639, 0.76
 N, M, K = 16, 20, 64
 V, Ae, App = f*lam, 2*Lf*Hf*math.sin(th), 2*Hf*math.sin(th)
 T = lambda U: 0.5*Cx*rho*Ae*(V - U)*abs(V - U)
 slipS = 1/(1 + math.sqrt(Ap*CD/(Ae*Cx)))
 Us = slipS*V
 
-# The lateral-power sums, vectorised over samples x rays x elements
+# P_lat(t) = sum over the elements of (F_v + F_a) v (Eqs. 10-14), each
+# element dx = Lf/N by dz = Hf/M at (xi_i, z_j) moving at v = z theta_t;
+# its RMS over the samples (Eq. 15)
 t = (np.arange(K) + 0.5)/(K*f)
 xi = (np.arange(N) + 0.5)*Lf/N
-r = (np.arange(M) + 0.5)*Hf/M
-def motion(c, r):
-    thetaT, thetaXi = 2*np.pi*f*th*c, -2*np.pi/lam*th*c
-    s = np.sqrt(1 + (r*thetaXi)**2)
-    return r*thetaT/s, s
-c = np.cos(2*np.pi*f*t[:, None, None] - 2*np.pi/lam*xi[None, :, None])
-v, s = motion(c, r[None, None, :])
-SD = (s*(Lf/N)*(Hf/M)*np.abs(v)**3).sum()/K
-vTE, _ = motion(np.cos(2*np.pi*f*t[:, None] - 2*np.pi/lam*Lf), r[None, :])
-SA = (Ca*rho*np.pi/4*Hf*(Hf/M)*vTE**2).sum()/K
-def lateral(U):
-    q = 1 - U/V
-    return 0.5*rho*Cy*q*abs(q)*SD, U*q*SA
-def eta(b):
-    U = b*V
-    PD, PA = lateral(U)
-    return T(U)*U/(PD + PA)
-bb, cc = V*SA, 0.5*rho*Cy*SD
-slipPeak = 1/(1 + math.sqrt(bb/cc))
+z = (np.arange(M) + 0.5)*Hf/M
+dx, dz = Lf/N, Hf/M
+phase = 2*np.pi*f*t[:, None, None] - 2*np.pi/lam*xi[None, :, None]
+v = z[None, None, :]*2*np.pi*f*th*np.cos(phase)
+a = -z[None, None, :]*(2*np.pi*f)**2*th*np.sin(phase)
+Fv = 0.5*Cy*rho*v*np.abs(v)*dx*dz
+Fa = Ca*np.pi/4*rho*dx*dz**2*a
+Plat = np.sqrt(np.mean(((Fv + Fa)*v).sum(axis=(1, 2))**2))
+eta = lambda b: T(b*V)*b*V/(T(b*V)*b*V + Plat)
 
 rf = summary(out + "/ribbonFinSummary.csv")
 for key, expected in [
-    ("waveSpeed", 0.15), ("sweptArea", 0.0231), ("peakToPeak", 0.077),
-    ("tetheredThrust", 0.1299375), ("steadySlip", slipS), ("steadySpeed", Us),
+    ("waveSpeed", 0.3), ("sweptArea", 0.0231), ("peakToPeak", 0.077),
+    ("tetheredThrust", 0.51975), ("steadySlip", slipS), ("steadySpeed", Us),
     ("steadyThrust", T(Us)), ("steadyStrouhal", f*App/Us),
-    ("steadyEfficiency", eta(slipS)), ("peakSlip", slipPeak),
-    ("peakEfficiency", eta(slipPeak))]:
+    ("lateralPower", Plat),
+    ("steadyEfficiency", eta(slipS)), ("peakSlip", 1/3),
+    ("peakEfficiency", eta(1/3))]:
     close(rf[key], expected, 1e-12, "ribbonFinSummary " + key)
-close(rf["steadySlip"], 0.655664, 1e-6, "hand U/V")
-close(rf["steadyStrouhal"], 0.782922, 1e-6, "hand St")
-# the peak is the largest efficiency of a dense scan
-scan = max(eta(b) for b in np.linspace(1e-4, 1 - 1e-4, 20001))
-check(rf["peakEfficiency"] >= scan - 1e-12, "peak %r below a scanned %r" % (rf["peakEfficiency"], scan))
+close(rf["steadySlip"], 0.580080, 1e-6, "hand U/V")
+close(rf["steadyStrouhal"], 0.442468, 1e-6, "hand St")
+# the peak is the largest efficiency of a dense scan, 0 at U = 0 and U = V
+scan = np.linspace(0, 1, 30001)
+etas = [eta(b) for b in scan]
+check(rf["peakEfficiency"] >= max(etas) - 1e-15, "peak %r below a scanned %r" % (rf["peakEfficiency"], max(etas)))
+check(abs(scan[int(np.argmax(etas))] - 1/3) < 1e-4, "scanned peak not at U/V = 1/3")
+check(etas[0] == 0 and etas[-1] == 0, "eta not 0 at U = 0 and U = V")
 
 header, curve = table(out + "/ribbonFin.csv")
-check(header == ["slip", "speed", "thrust", "usefulPower", "dragPower",
-                 "addedMassPower", "lateralPower", "efficiency"], "ribbonFin.csv header %s" % header)
+check(header == ["slip", "speed", "thrust", "usefulPower", "totalPower",
+                 "efficiency"], "ribbonFin.csv header %s" % header)
 check(len(curve) == 99, "ribbonFin.csv has %d rows, expected 99" % len(curve))
 for k, row in enumerate(curve):
     b = (k + 1)/100
     U = b*V
-    PD, PA = lateral(U)
-    expected = [b, U, T(U), T(U)*U, PD, PA, PD + PA, eta(b)]
+    expected = [b, U, T(U), T(U)*U, T(U)*U + Plat, eta(b)]
     for name, got, e in zip(header, row, expected):
         close(got, e, 1e-11, "ribbonFin.csv row %d %s" % (k, name))
 for label, key in [("steady slip U/V", "steadySlip"), ("steady speed U", "steadySpeed"),
                    ("Strouhal St at steady U", "steadyStrouhal"),
+                   ("lateral power P_lat,rms", "lateralPower"),
                    ("peak efficiency at U/V", "peakSlip"),
                    ("peak efficiency eta_max", "peakEfficiency")]:
     close(printed(label), rf[key], 1e-5, "printed " + label)
 check("16 rays x 20 elements" in log, "log: discretisation not stated")
-print("ribbonFin: U/V = %.6f, St = %.6f, peak eta = %.6f at U/V = %.6f"
-      % (slipS, f*App/Us, eta(slipPeak), slipPeak))
+print("ribbonFin: U/V = %.6f, St = %.6f, P_lat,rms = %.6g W, peak eta = %.6f at U/V = 1/3"
+      % (slipS, f*App/Us, Plat, eta(1/3)))
 
 # ---- swimmingNumber ---------------------------------------------------------
 sw = summary(out + "/swimmingNumber.csv")
@@ -193,10 +191,10 @@ print("swimmingNumber: Re = %.0f, U = %.3f m/s, y(y+ = 1) = %.4e m" % (Re, U, y)
 header, surge = table(out + "/surgeTransient.csv")
 check(header == ["time", "speed", "distance", "acceleration", "thrust", "drag"],
       "surgeTransient.csv header %s" % header)
-check(len(surge) == 121, "surgeTransient.csv has %d rows, expected 121" % len(surge))
+check(len(surge) == 81, "surgeTransient.csv has %d rows, expected 81" % len(surge))
 check(np.all(np.diff(surge[:, 1]) >= 0), "speed not monotone")
 close(surge[-1, 1], Us, 1e-5, "final speed vs free-swimming U")
-close(surge[0, 4], 0.1299375, 1e-12, "thrust at rest")
+close(surge[0, 4], 0.51975, 1e-12, "thrust at rest")
 D = lambda U: 0.5*rho*CD*Ap*U*U
 for row in surge:
     close(row[4], T(row[1]), 1e-12, "thrust at t = %g" % row[0])

@@ -6,10 +6,12 @@
 Description
     ribbonFinEstimate: thrust law and swept area against hand-computed
     values, the free-swimming slip against the root of T(U) = D(U) found by
-    bisection, the Strouhal number, the lateral power against its small-
-    amplitude closed form and (at full amplitude) its second-order
-    convergence to an independent quadrature, the closed-form peak against
-    a dense scan of the curve, bad input.
+    bisection, the Strouhal number, the RMS lateral power of the ribbon-fin
+    robot study's model (seed 004 Eqs. 10-15) against its closed form for
+    one ray and against the continuous limit for many, the efficiency
+    eta = T U/(T U + P_lat,rms) (Eq. 16): zero at U = 0 and U = V, its peak
+    at U/V = 1/3 and eta_max against the closed form, the robot's default
+    coefficients, bad input.
 \*---------------------------------------------------------------------------*/
 
 #include <catch2/catch.hpp>
@@ -35,19 +37,6 @@ const std::string robot = fin + "thetaMax 30;";
 ribbonFinEstimate estimate(const std::string& entries)
 {
     return ribbonFinEstimate(swimTest::dict(entries));
-}
-
-//- Composite Simpson's rule of f over [a, b] with n (even) intervals
-template<class F>
-scalar simpson(F f, const scalar a, const scalar b, const label n)
-{
-    const scalar h = (b - a)/n;
-    scalar sum = f(a) + f(b);
-    for (label i = 1; i < n; ++i)
-    {
-        sum += (i % 2 ? 4 : 2)*f(a + i*h);
-    }
-    return sum*h/3;
 }
 
 }
@@ -114,137 +103,139 @@ TEST_CASE("swimEstimate ribbonFin: free-swimming slip is the root of T(U) = D(U)
 }
 
 
-TEST_CASE("swimEstimate ribbonFin: lateral power of small amplitudes, closed form", "[swimEstimate]")
+TEST_CASE("swimEstimate ribbonFin: RMS lateral power of one ray, closed form", "[swimEstimate]")
 {
-    // thetaMax = 0.01 deg: the fin's slope rho theta_xi <= 5.6e-4, s = 1 to
-    // 2e-7. With M elements per ray the midpoint sums are exactly
-    //   sum rho_j^3 drho = Hf^4/4 (1 - 1/(2 M^2)),
-    //   sum rho_j^2 drho = Hf^3/3 (1 - 1/(4 M^2)),
-    // and over K = 1024 samples <|cos|^3> = 4/(3 pi) to ~1e-12, <cos^2> = 1/2:
-    //   S_D = Lf Hf^4/4 (1 - 1/(2M^2)) (omega thetaMax)^3 4/(3 pi)
-    //   S_A = Ca rho (pi/4) Hf Hf^3/3 (1 - 1/(4M^2)) (omega thetaMax)^2/2
-    //   P_D = 1/2 rho Cy (1 - beta)^2 S_D,  P_A = U (1 - beta) S_A
+    // One ray at xi = Lf/2 with M elements, phase phi = omega t - pi: with
+    // c = cos(phi), s = sin(phi), the midpoint sums over the elements are
+    //   sum z_j^3 dz = Hf^4/4 (1 - 1/(2 M^2)),
+    //   sum z_j^2 dz = Hf^3/3 (1 - 1/(4 M^2)),
+    // so P_lat(t) = A |c|^3 - B s c with
+    //   A = 1/2 Cy rho Lf Hf^4/4 (1 - 1/(2 M^2)) (omega thetaMax)^3,
+    //   B = Ca (pi/4) rho Lf (Hf/M) Hf^3/3 (1 - 1/(4 M^2)) omega^3 thetaMax^2.
+    // Over K = 64 symmetric samples <c^6> = 5/16 and <s^2 c^2> = 1/8 are
+    // exact (trigonometric polynomials of degree < K) and the odd cross
+    // term cancels: P_rms = sqrt(5/16 A^2 + 1/8 B^2).
     const label M = 10;
-    const ribbonFinEstimate f
+    const scalar Lf = 0.3, Hf = 0.077, rho = 1000, Cy = 0.7, Ca = 1.3;
+    const scalar omega = 2*pi, thetaMax = pi/6;
+    const std::string oneRay =
+        "rho 1000; finLength 0.30; finHeight 0.077; frequency 1; finWaves 1;"
+        "thetaMax 30; Cy 0.7; hullFrontalArea 0.0079639; rays 1;"
+        "rayElements 10; samplesPerPeriod 64;";
+    const scalar A =
+        0.5*Cy*rho*Lf*std::pow(Hf, 4)/4*(1 - 0.5/(M*M))
+       *std::pow(omega*thetaMax, 3);
+    const scalar B =
+        Ca*pi/4*rho*Lf*(Hf/M)*std::pow(Hf, 3)/3*(1 - 0.25/(M*M))
+       *std::pow(omega, 3)*std::pow(thetaMax, 2);
+
+    const ribbonFinEstimate f(estimate(oneRay + "addedMassCoefficient 1.3;"));
+    CHECK(f.dragPower() == Approx(A*std::sqrt(5.0/16)).epsilon(1e-13));
+    CHECK(f.addedMassPower() == Approx(B*std::sqrt(1.0/8)).epsilon(1e-13));
+    CHECK
+    (
+        f.lateralPower()
+     == Approx(std::sqrt(5.0/16*A*A + 1.0/8*B*B)).epsilon(1e-13)
+    );
+
+    // Without added mass (Ca = 0) only the drag term is left
+    const ribbonFinEstimate noAddedMass
+    (
+        estimate(oneRay + "addedMassCoefficient 0;")
+    );
+    CHECK(noAddedMass.addedMassPower() == 0);
+    CHECK(noAddedMass.lateralPower() == Approx(A*std::sqrt(5.0/16)).epsilon(1e-13));
+
+    // P_lat scales with f^3 (omega^3 in A and B)
+    const ribbonFinEstimate twice
     (
         estimate
         (
-            fin + "thetaMax 0.01; rays 4; rayElements 10; samplesPerPeriod 1024;"
+            "rho 1000; finLength 0.30; finHeight 0.077; frequency 2;"
+            "finWaves 1; thetaMax 30; Cy 0.7; hullFrontalArea 0.0079639;"
+            "rays 1; rayElements 10; samplesPerPeriod 64;"
+            "addedMassCoefficient 1.3;"
         )
     );
-    const scalar Lf = 0.3, Hf = 0.077, rho = 1000;
-    const scalar omegaTheta = 2*pi*1*0.01*pi/180;
-    const scalar SD =
-        Lf*std::pow(Hf, 4)/4*(1 - 0.5/(M*M))*std::pow(omegaTheta, 3)*4/(3*pi);
-    const scalar SA =
-        rho*pi/4*Hf*std::pow(Hf, 3)/3*(1 - 0.25/(M*M))*std::pow(omegaTheta, 2)/2;
-
-    for (const scalar beta : {0.0, 0.3, 0.75})
-    {
-        const scalar U = beta*f.waveSpeed();
-        const ribbonFinEstimate::lateralPower P = f.meanLateralPower(U);
-        INFO("beta = " << beta);
-        CHECK(P.drag == Approx(0.5*rho*std::pow(1 - beta, 2)*SD).epsilon(1e-6));
-        CHECK(P.addedMass == Approx(U*(1 - beta)*SA).epsilon(1e-6).margin(1e-30));
-    }
-
-    // The wave is stationary in the water at U = V: no lateral power
-    const ribbonFinEstimate::lateralPower atV = f.meanLateralPower(f.waveSpeed());
-    CHECK(atV.drag == 0);
-    CHECK(atV.addedMass == 0);
+    CHECK(twice.lateralPower() == Approx(8*f.lateralPower()).epsilon(1e-12));
 }
 
 
-TEST_CASE("swimEstimate ribbonFin: lateral power converges at second order in the elements", "[swimEstimate]")
+TEST_CASE("swimEstimate ribbonFin: lateral power of many elements, continuous limit", "[swimEstimate]")
 {
-    // Full amplitude (30 deg): the slope rho theta_xi reaches 1.69, the
-    // stretch s matters. Reference: the continuous means by Simpson's rule,
-    // by symmetry over phase in [0, pi/2] (cos >= 0, smooth there):
-    //   S_D = Lf <int_0^Hf rho^3 |theta_t|^3/s^2 drho>
-    //   S_A = Ca rho (pi/4) Hf <int_0^Hf rho^2 theta_t^2/s^2 drho>
-    const scalar Lf = 0.3, Hf = 0.077, rho = 1000;
-    const scalar thetaMax = pi/6, omega = 2*pi, k = 2*pi/0.15;
+    // One wave on the fin, many rays and elements: the drag power is
+    // constant in time, 1/2 Cy rho Lf Hf^4/4 (omega thetaMax)^3 <|cos|^3>
+    // with <|cos|^3> = 4/(3 pi), and the added-mass term vanishes (it
+    // cancels over the wave and scales with the element height).
+    const scalar Lf = 0.3, Hf = 0.077, rho = 1000, Cy = 0.5;
+    const scalar omegaTheta = 2*pi*pi/6;
+    const scalar limit =
+        0.5*Cy*rho*Lf*std::pow(Hf, 4)/4*std::pow(omegaTheta, 3)*4/(3*pi);
 
-    auto phaseMean = [&](const label power)
-    {
-        auto overRho = [&](const scalar c)
-        {
-            return simpson
-            (
-                [&](const scalar r)
-                {
-                    const scalar thetaT = omega*thetaMax*c;
-                    const scalar s2 = 1 + std::pow(r*k*thetaMax*c, 2);
-                    return std::pow(r*thetaT, power)/s2;
-                },
-                0, Hf, 400
-            );
-        };
-        return simpson
-        (
-            [&](const scalar phi) { return overRho(std::cos(phi)); },
-            0, pi/2, 400
-        )/(pi/2);
-    };
-    const scalar SD = Lf*phaseMean(3);
-    const scalar SA = rho*pi/4*Hf*phaseMean(2);
-
-    const scalar U = 0.075;   // beta = 1/2
-    const scalar PD = 0.5*rho*0.25*SD;
-    const scalar PA = U*0.5*SA;
-
-    scalarList errD, errA;
-    for (const label M : {10, 20, 40, 80})
+    scalar previous = GREAT;
+    for (const label M : {10, 20, 40})
     {
         const ribbonFinEstimate f
         (
             estimate
             (
-                robot + "rays 2; samplesPerPeriod 256; rayElements "
+                "rho 1000; finLength 0.30; finHeight 0.077; frequency 1;"
+                "finWaves 1; thetaMax 30; Cy 0.5; hullFrontalArea 0.0079639;"
+                "rays 64; samplesPerPeriod 64; rayElements "
               + std::to_string(M) + ";"
             )
         );
-        const ribbonFinEstimate::lateralPower P = f.meanLateralPower(U);
-        errD.append(std::abs(P.drag/PD - 1));
-        errA.append(std::abs(P.addedMass/PA - 1));
+        const scalar error = std::abs(f.lateralPower()/limit - 1);
+        INFO("M = " << M << ": relative error " << error);
+        // the midpoint sum of z^3: 1/(2 M^2) below the integral; the 64
+        // rays' sum of |cos|^3 adds ~1e-6 (its 64th harmonic, ~64^-4)
+        CHECK(error == Approx(0.5/(M*M)).margin(3e-6));
+        CHECK(error < previous);
+        CHECK(f.addedMassPower() < 1e-12*f.lateralPower());
+        previous = error;
     }
-    for (label i = 1; i < errD.size(); ++i)
-    {
-        const scalar orderD = std::log2(errD[i - 1]/errD[i]);
-        const scalar orderA = std::log2(errA[i - 1]/errA[i]);
-        INFO("M = " << (10 << i) << ": errors " << errD[i] << ", " << errA[i]
-            << ", orders " << orderD << ", " << orderA);
-        CHECK(orderD == Approx(2).margin(0.05));
-        CHECK(orderA == Approx(2).margin(0.05));
-    }
-    CHECK(errD.last() < 1e-4);
-    CHECK(errA.last() < 1e-4);
 }
 
 
-TEST_CASE("swimEstimate ribbonFin: efficiency curve and its peak", "[swimEstimate]")
+TEST_CASE("swimEstimate ribbonFin: efficiency curve, its limits and its peak at U/V = 1/3", "[swimEstimate]")
 {
     const ribbonFinEstimate f(estimate(robot));
+    const scalar P = f.lateralPower();
+    REQUIRE(P > 0);
 
-    // eta = T U/<P_lat> at each point, zero at both ends of (0, 1)
+    // eta = T U/(T U + P_lat,rms) at each point, in (0, 1)
     for (const ribbonFinEstimate::curvePoint& p : f.efficiencyCurve())
     {
         CHECK(p.speed == Approx(p.slip*0.15).epsilon(1e-14));
         CHECK(p.thrust == Approx(f.thrust(p.speed)).epsilon(1e-14));
         CHECK(p.usefulPower == Approx(p.thrust*p.speed).epsilon(1e-14));
-        CHECK
-        (
-            p.efficiency
-         == Approx(p.usefulPower/(p.lateral.drag + p.lateral.addedMass))
-           .epsilon(1e-14)
-        );
+        CHECK(p.totalPower == Approx(p.usefulPower + P).epsilon(1e-14));
+        CHECK(p.efficiency == Approx(p.usefulPower/p.totalPower).epsilon(1e-14));
+        CHECK(p.efficiency > 0);
+        CHECK(p.efficiency < 1);
     }
     CHECK(f.efficiencyCurve().size() == 99);
     CHECK(f.efficiencyCurve().first().slip == Approx(0.01).epsilon(1e-14));
-    CHECK(f.efficiency(1e-9) < 1e-6);
-    CHECK(f.efficiency(1 - 1e-9) < 1e-6);
 
-    // Dense scan against the closed-form peak beta* = 1/(1 + sqrt(b/c))
+    // Zero at rest (no useful power) and at U = V (no thrust)
+    CHECK(f.efficiency(0) == 0);
+    CHECK(f.efficiency(1) == 0);
+
+    // Closed form: a beta (1 - beta)^2/(a beta (1 - beta)^2 + P),
+    // a = 1/2 Cx rho Ae V^3
+    const scalar a = 0.5*1*1000*0.0231*std::pow(0.15, 3);
+    for (const scalar beta : {0.1, 1.0/3, 0.5, 0.9})
+    {
+        const scalar TU = a*beta*sqr(1 - beta);
+        CHECK(f.efficiency(beta) == Approx(TU/(TU + P)).epsilon(1e-13));
+    }
+
+    // Peak: d/d beta of beta (1 - beta)^2 = (1 - beta)(1 - 3 beta) = 0
+    const ribbonFinEstimate::curvePoint peak = f.peakEfficiency();
+    CHECK(peak.slip == Approx(1.0/3).epsilon(1e-15));
+    CHECK(peak.efficiency == Approx((4*a/27)/(4*a/27 + P)).epsilon(1e-13));
+
+    // and a dense scan finds nothing higher, its best point next to 1/3
     scalar bestBeta = 0;
     scalar bestEta = 0;
     for (label i = 1; i < 100000; ++i)
@@ -257,40 +248,45 @@ TEST_CASE("swimEstimate ribbonFin: efficiency curve and its peak", "[swimEstimat
             bestBeta = beta;
         }
     }
-    const ribbonFinEstimate::curvePoint peak = f.peakEfficiency();
-    CHECK(peak.slip == Approx(bestBeta).margin(2e-5));
+    CHECK(bestBeta == Approx(1.0/3).margin(1e-5));
     CHECK(peak.efficiency >= bestEta);
-    CHECK(peak.efficiency == Approx(bestEta).epsilon(1e-9));
 }
 
 
-TEST_CASE("swimEstimate ribbonFin: peak of small amplitudes, closed form", "[swimEstimate]")
+TEST_CASE("swimEstimate ribbonFin: the study's robot, default Cx and CD", "[swimEstimate]")
 {
-    // With the small-amplitude sums of the closed-form test (M = 10):
-    // a = 1/2 Cx rho Ae V^3, b = V S_A, c = 1/2 rho Cy S_D,
-    // beta* = 1/(1 + sqrt(b/c)), eta_max = a/(sqrt(b) + sqrt(c))^2
-    const label M = 10;
+    // Seed 004 Fig. 8b: Lf/lambda = 1, f = 1 Hz, Cy/Cx = 1; Cx = 0.5 and
+    // CD = 0.76 are the defaults. T(0) = 1/2 0.5 1000 0.0231 0.3^2
+    // = 0.51975 N; Ap CD/(Ae Cx) = 0.0079639 0.76/(0.0231 0.5) = 0.52401:
+    // U/V = 1/(1 + 0.72389) = 0.58008.
     const ribbonFinEstimate f
     (
         estimate
         (
-            fin + "thetaMax 0.01; rays 4; rayElements 10; samplesPerPeriod 1024;"
+            "rho 1000; finLength 0.30; finHeight 0.077; frequency 1;"
+            "finWaves 1; thetaMax 30; Cy 0.5; hullFrontalArea 0.0079639;"
         )
     );
-    const scalar Lf = 0.3, Hf = 0.077, rho = 1000, V = 0.15;
-    const scalar omegaTheta = 2*pi*0.01*pi/180;
-    const scalar Ae = 2*Lf*Hf*std::sin(0.01*pi/180);
-    const scalar SD =
-        Lf*std::pow(Hf, 4)/4*(1 - 0.5/(M*M))*std::pow(omegaTheta, 3)*4/(3*pi);
-    const scalar SA =
-        rho*pi/4*Hf*std::pow(Hf, 3)/3*(1 - 0.25/(M*M))*std::pow(omegaTheta, 2)/2;
-    const scalar a = 0.5*rho*Ae*std::pow(V, 3);
-    const scalar b = V*SA;
-    const scalar c = 0.5*rho*SD;
+    CHECK(f.thrust(0) == Approx(0.51975).epsilon(1e-13));
+    CHECK
+    (
+        f.steadySlip()
+     == Approx(1/(1 + std::sqrt(0.0079639*0.76/(0.0231*0.5)))).epsilon(1e-14)
+    );
+    CHECK(f.steadySlip() == Approx(0.58008).epsilon(1e-5));
 
-    const ribbonFinEstimate::curvePoint peak = f.peakEfficiency();
-    CHECK(peak.slip == Approx(1/(1 + std::sqrt(b/c))).epsilon(1e-6));
-    CHECK(peak.efficiency == Approx(a/std::pow(std::sqrt(b) + std::sqrt(c), 2)).epsilon(1e-6));
+    // The continuous model: P = 1/2 Cy rho Lf Hf^4/4 (omega thetaMax)^3
+    // 4/(3 pi), a = 1/2 Cx rho Ae V^3: eta_max = 4a/27/(4a/27 + P) = 0.6987
+    // (the study reports 0.754 at U/V = 0.33, Fig. 8b; its element count
+    // and element velocity are not stated). 16 rays x 20 elements (the
+    // defaults) are within 1e-3 of the continuous value.
+    const scalar P =
+        0.5*0.5*1000*0.3*std::pow(0.077, 4)/4*std::pow(2*pi*pi/6, 3)*4/(3*pi);
+    const scalar a = 0.5*0.5*1000*0.0231*std::pow(0.3, 3);
+    const scalar etaMax = (4*a/27)/(4*a/27 + P);
+    CHECK(etaMax == Approx(0.6987).margin(1e-4));
+    CHECK(f.peakEfficiency().slip == Approx(1.0/3).epsilon(1e-15));
+    CHECK(f.peakEfficiency().efficiency == Approx(etaMax).epsilon(1e-3));
 }
 
 
@@ -316,7 +312,12 @@ TEST_CASE("swimEstimate ribbonFin: bad input names the keyword", "[swimEstimate]
         message(robot + "wavelength 0.15;"),
         Contains("'wavelength'") && Contains("'finWaves'")
     );
-    CHECK_THAT(message(robot + "addedMassCoefficient 0;"), Contains("'addedMassCoefficient'"));
+    CHECK_THAT
+    (
+        message(robot + "addedMassCoefficient -1;"),
+        Contains("'addedMassCoefficient'") && Contains("[0, inf)")
+    );
+    CHECK_THAT(message(robot + "hullDragCoefficient 0;"), Contains("'hullDragCoefficient'"));
     CHECK_THAT(message(robot + "rays 0;"), Contains("'rays'"));
     CHECK_THAT(message(robot + "samplesPerPeriod 2;"), Contains("'samplesPerPeriod'"));
     CHECK_THAT

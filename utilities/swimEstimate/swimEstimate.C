@@ -19,10 +19,11 @@ Description
         eta_EBT2 over the slip U/V (class elongatedBodyEstimate);
         elongatedBody.csv "slip,etaEBT,etaEBT2".
       - ribbonFin: the ribbon-fin thrust law, the steady free-swimming slip,
-        speed and Strouhal number, and the efficiency curve of a lateral-
-        power model with its peak (class ribbonFinEstimate);
-        ribbonFin.csv "slip,speed,thrust,usefulPower,dragPower,
-        addedMassPower,lateralPower,efficiency" and ribbonFinSummary.csv.
+        speed and Strouhal number, and the efficiency curve
+        eta = T U/(T U + P_lat,rms) of the ribbon-fin robot study's
+        lateral-power model with its peak (class ribbonFinEstimate);
+        ribbonFin.csv "slip,speed,thrust,usefulPower,totalPower,efficiency"
+        and ribbonFinSummary.csv.
       - swimmingNumber: speed and Reynolds number from the swimming-number
         scaling, turbulence inlet values and the first-cell height for a
         target y+ (class swimmingNumberEstimate); swimmingNumber.csv.
@@ -58,8 +59,8 @@ Usage
     ribbonFin
     {
         rho 1000; finLength 0.30; finHeight 0.077; thetaMax 30;
-        frequency 1; finWaves 2; Cx 0.5; Cy 1.5; addedMassCoefficient 1;
-        hullFrontalArea 0.00796; hullDragCoefficient 0.4;
+        frequency 1; finWaves 2; Cx 0.5; Cy 0.5; addedMassCoefficient 1;
+        hullFrontalArea 0.00796; hullDragCoefficient 0.76;
     }
     swimmingNumber
     {
@@ -281,16 +282,14 @@ void printRibbonFinModel(const ribbonFinEstimate& fin)
         << "  Lateral power on " << fin.rays() << " rays x "
         << fin.rayElements() << " elements (strips Lf/" << fin.rays()
         << " wide centred at xi_i = (i - 1/2) Lf/" << fin.rays() << "," << nl
-        << "  elements centred at rho_j = (j - 1/2) Hf/" << fin.rayElements()
-        << "), cycle means over " << fin.samplesPerPeriod()
+        << "  elements centred at z_j = (j - 1/2) Hf/" << fin.rayElements()
+        << "), RMS over " << fin.samplesPerPeriod()
         << " samples per period:" << nl
-        << "    v = rho theta_t/s, w = (1 - beta) v normal to the fin,"
-        << " s = sqrt(1 + (rho theta_xi)^2), dA = s dxi drho" << nl
-        << "    drag        P_D = 1/2 rho Cy dA w|w| v, summed over the"
-        << " elements" << nl
-        << "    added mass  P_A = U sum_j m_j <w v> at the trailing edge,"
-        << " m_j = Ca rho (pi/4) Hf drho" << nl
-        << "  eta = T U/<P_D + P_A>" << nl;
+        << "    v = z theta_t, a = z theta_tt along the element's path"
+        << nl
+        << "    F = 1/2 Cy rho v|v| dx dz + Ca (pi/4) rho dx dz^2 a,"
+        << "  P_lat = sum F v,  P_lat,rms = sqrt(<P_lat^2>)" << nl
+        << "  eta = T U/(T U + P_lat,rms) (peak at U/V = 1/3)" << nl;
 }
 
 
@@ -319,42 +318,36 @@ autoPtr<ribbonFinEstimate> ribbonFinSection
     printQuantity("steady speed U", Us, "m/s");
     printQuantity("steady thrust = hull drag", fin.thrust(Us), "N");
     printQuantity("Strouhal St at steady U", fin.strouhal(Us));
+    printQuantity("lateral power P_lat,rms", fin.lateralPower(), "W");
+    printQuantity("  its drag term alone (RMS)", fin.dragPower(), "W");
+    printQuantity("  its added mass alone (RMS)", fin.addedMassPower(), "W");
     printQuantity("efficiency at steady U", steady.efficiency);
     printQuantity("peak efficiency at U/V", peak.slip);
     printQuantity("peak efficiency eta_max", peak.efficiency);
-    if (peak.efficiency > 1)
-    {
-        Info<< "  Note: eta > 1, the lateral forces (Cy, Ca) absorb less"
-            << " power than the thrust law (Cx) delivers: refit them" << nl;
-    }
 
     csvFile csv
     (
         outputDir/"ribbonFin.csv",
-        "slip,speed,thrust,usefulPower,dragPower,addedMassPower,"
-        "lateralPower,efficiency"
+        "slip,speed,thrust,usefulPower,totalPower,efficiency"
     );
     const List<ribbonFinEstimate::curvePoint> curve(fin.efficiencyCurve());
     const label stride = printStride(curve.size());
     Info<< "  Efficiency curve (one point in " << stride << "; all in the"
         << " CSV file):" << nl;
-    printColumnNames({"U/V", "U [m/s]", "T [N]", "TU [W]", "P_D [W]",
-        "P_A [W]", "eta"});
+    printColumnNames({"U/V", "U [m/s]", "T [N]", "TU [W]", "P_tot [W]",
+        "eta"});
     forAll(curve, k)
     {
         const ribbonFinEstimate::curvePoint& p = curve[k];
-        csv.row
-        ({
-            p.slip, p.speed, p.thrust, p.usefulPower, p.lateral.drag,
-            p.lateral.addedMass, p.lateral.total(), p.efficiency
-        });
+        const std::initializer_list<scalar> values
+        {
+            p.slip, p.speed, p.thrust, p.usefulPower, p.totalPower,
+            p.efficiency
+        };
+        csv.row(values);
         if ((k + 1) % stride == 0)
         {
-            printRow
-            ({
-                p.slip, p.speed, p.thrust, p.usefulPower, p.lateral.drag,
-                p.lateral.addedMass, p.efficiency
-            });
+            printRow(values);
         }
     }
 
@@ -367,6 +360,9 @@ autoPtr<ribbonFinEstimate> ribbonFinSection
     summary.quantity("steadySpeed", Us, "m/s");
     summary.quantity("steadyThrust", fin.thrust(Us), "N");
     summary.quantity("steadyStrouhal", fin.strouhal(Us), "-");
+    summary.quantity("lateralPower", fin.lateralPower(), "W");
+    summary.quantity("lateralDragPower", fin.dragPower(), "W");
+    summary.quantity("lateralAddedMassPower", fin.addedMassPower(), "W");
     summary.quantity("steadyEfficiency", steady.efficiency, "-");
     summary.quantity("peakSlip", peak.slip, "-");
     summary.quantity("peakEfficiency", peak.efficiency, "-");

@@ -52,57 +52,51 @@ Foam::label Foam::ribbonFinEstimate::readCountOrDefault
 }
 
 
-Foam::Pair<Foam::scalar> Foam::ribbonFinEstimate::surfaceMotion
-(
-    const scalar cosPhase,
-    const scalar rho
-) const
-{
-    // theta = thetaMax sin(omega t - k xi):
-    // theta_t = omega thetaMax cos, theta_xi = -k thetaMax cos
-    const scalar thetaT = twoPi*frequency_*thetaMax_*cosPhase;
-    const scalar thetaXi = -twoPi/wavelength_*thetaMax_*cosPhase;
-    const scalar s = Foam::sqrt(1 + sqr(rho*thetaXi));
-    return Pair<scalar>(rho*thetaT/s, s);
-}
-
-
-void Foam::ribbonFinEstimate::sumLateralMotion()
+void Foam::ribbonFinEstimate::sumLateralPower()
 {
     const scalar omega = twoPi*frequency_;
     const scalar k = twoPi/wavelength_;
     const scalar dXi = finLength_/rays_;
-    const scalar dRho = finHeight_/rayElements_;
-    const scalar stripMass = Ca_*rho_*0.25*pi*finHeight_*dRho;
+    const scalar dZ = finHeight_/rayElements_;
 
-    scalar dragSum = 0;
-    scalar addedMassSum = 0;
+    // Over the elements of a ray, with theta_t and theta_tt factored out:
+    // drag sum_j z_j^3 dz, added mass sum_j z_j^2 dz (Eqs. 11 and 13)
+    scalar z3 = 0;
+    scalar z2 = 0;
+    for (label j = 0; j < rayElements_; ++j)
+    {
+        const scalar z = (j + 0.5)*dZ;
+        z3 += pow3(z)*dZ;
+        z2 += sqr(z)*dZ;
+    }
+    const scalar dragFactor = 0.5*Cy_*rho_*dXi*z3;
+    const scalar addedMassFactor = Ca_*0.25*pi*rho_*dXi*dZ*z2;
 
+    scalar sumSqr = 0;
+    scalar dragSqr = 0;
+    scalar addedMassSqr = 0;
     for (label n = 0; n < samplesPerPeriod_; ++n)
     {
         const scalar t = (n + 0.5)/(samplesPerPeriod_*frequency_);
+        scalar drag = 0;
+        scalar addedMass = 0;
         for (label i = 0; i < rays_; ++i)
         {
-            const scalar cosPhase = Foam::cos(omega*t - k*(i + 0.5)*dXi);
-            for (label j = 0; j < rayElements_; ++j)
-            {
-                const Pair<scalar> vs = surfaceMotion(cosPhase, (j + 0.5)*dRho);
-                const scalar v = vs.first();
-                dragSum += vs.second()*dXi*dRho*sqr(v)*mag(v);
-            }
+            // theta = thetaMax sin(omega t - k xi)
+            const scalar phase = omega*t - k*(i + 0.5)*dXi;
+            const scalar thetaT = omega*thetaMax_*Foam::cos(phase);
+            const scalar thetaTT = -sqr(omega)*thetaMax_*Foam::sin(phase);
+            drag += dragFactor*sqr(thetaT)*mag(thetaT);
+            addedMass += addedMassFactor*thetaTT*thetaT;
         }
-
-        // The momentum is shed at the trailing edge
-        const scalar cosPhase = Foam::cos(omega*t - k*finLength_);
-        for (label j = 0; j < rayElements_; ++j)
-        {
-            const scalar v = surfaceMotion(cosPhase, (j + 0.5)*dRho).first();
-            addedMassSum += stripMass*sqr(v);
-        }
+        sumSqr += sqr(drag + addedMass);
+        dragSqr += sqr(drag);
+        addedMassSqr += sqr(addedMass);
     }
 
-    dragSum_ = dragSum/samplesPerPeriod_;
-    addedMassSum_ = addedMassSum/samplesPerPeriod_;
+    lateralPower_ = Foam::sqrt(sumSqr/samplesPerPeriod_);
+    dragPower_ = Foam::sqrt(dragSqr/samplesPerPeriod_);
+    addedMassPower_ = Foam::sqrt(addedMassSqr/samplesPerPeriod_);
 }
 
 
@@ -125,13 +119,20 @@ Foam::ribbonFinEstimate::ribbonFinEstimate(const dictionary& dict)
         kinematicsInput::read(dict, "frequency", kinematicsInput::positive())
     ),
     wavelength_(readWavelength(dict, finLength_)),
-    Cx_(kinematicsInput::read(dict, "Cx", kinematicsInput::positive())),
+    // The robot's measured coefficients by default (seed 004 Figs. 6, 10)
+    Cx_
+    (
+        kinematicsInput::readOrDefault
+        (
+            dict, "Cx", 0.5, kinematicsInput::positive()
+        )
+    ),
     Cy_(kinematicsInput::read(dict, "Cy", kinematicsInput::positive())),
     Ca_
     (
-        kinematicsInput::read
+        kinematicsInput::readOrDefault
         (
-            dict, "addedMassCoefficient", kinematicsInput::positive()
+            dict, "addedMassCoefficient", 1, kinematicsInput::nonNegative()
         )
     ),
     hullArea_
@@ -140,19 +141,20 @@ Foam::ribbonFinEstimate::ribbonFinEstimate(const dictionary& dict)
     ),
     hullDragCoeff_
     (
-        kinematicsInput::read
+        kinematicsInput::readOrDefault
         (
-            dict, "hullDragCoefficient", kinematicsInput::positive()
+            dict, "hullDragCoefficient", 0.76, kinematicsInput::positive()
         )
     ),
     rays_(readCountOrDefault(dict, "rays", 16, 1)),
     rayElements_(readCountOrDefault(dict, "rayElements", 20, 1)),
     samplesPerPeriod_(readCountOrDefault(dict, "samplesPerPeriod", 64, 4)),
     slipPoints_(readCountOrDefault(dict, "slipPoints", 99, 1)),
-    dragSum_(0),
-    addedMassSum_(0)
+    lateralPower_(0),
+    dragPower_(0),
+    addedMassPower_(0)
 {
-    sumLateralMotion();
+    sumLateralPower();
 }
 
 
@@ -207,25 +209,13 @@ Foam::scalar Foam::ribbonFinEstimate::strouhal(const scalar U) const
 }
 
 
-Foam::ribbonFinEstimate::lateralPower
-Foam::ribbonFinEstimate::meanLateralPower(const scalar U) const
-{
-    const scalar relative = 1 - U/waveSpeed();
-    return
-    {
-        0.5*rho_*Cy_*relative*mag(relative)*dragSum_,
-        U*relative*addedMassSum_
-    };
-}
-
-
 Foam::ribbonFinEstimate::curvePoint
 Foam::ribbonFinEstimate::evaluate(const scalar beta) const
 {
     const scalar U = beta*waveSpeed();
     const scalar T = thrust(U);
-    const lateralPower lateral = meanLateralPower(U);
-    return {beta, U, T, T*U, lateral, T*U/lateral.total()};
+    const scalar total = T*U + lateralPower_;
+    return {beta, U, T, T*U, total, T*U/total};
 }
 
 
@@ -250,11 +240,9 @@ Foam::ribbonFinEstimate::efficiencyCurve() const
 Foam::ribbonFinEstimate::curvePoint
 Foam::ribbonFinEstimate::peakEfficiency() const
 {
-    // eta = a beta (1 - beta)/(c (1 - beta) + b beta): d eta/d beta = 0 at
-    // (b - c) beta^2 + 2 c beta - c = 0, whose root in (0, 1) is this one
-    const scalar b = waveSpeed()*addedMassSum_;
-    const scalar c = 0.5*rho_*Cy_*dragSum_;
-    return evaluate(1/(1 + Foam::sqrt(b/c)));
+    // eta = a beta (1 - beta)^2/(a beta (1 - beta)^2 + P): P does not
+    // depend on beta, so eta peaks with beta (1 - beta)^2, at beta = 1/3
+    return evaluate(1.0/3.0);
 }
 
 

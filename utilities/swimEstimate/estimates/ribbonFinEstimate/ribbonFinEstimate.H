@@ -29,42 +29,48 @@ Description
     Strouhal number St = f A_pp/U with A_pp = 2 Hf sin(thetaMax), the
     peak-to-peak lateral excursion of the fin's free edge (ray tips).
 
-    Lateral power: the fin is cut into N rays (strips of width Lf/N centred
-    at xi_i = (i - 1/2) Lf/N) of M elements each (centred at the distances
-    rho_j = (j - 1/2) Hf/M from the base, height Hf/M). On an element the
-    fin surface has the unit normal n = (-rho theta_xi, cos theta,
-    sin theta)/s, s = sqrt(1 + (rho theta_xi)^2), and the area
-    dA = s (Lf/N)(Hf/M). Its velocity along n is v = rho theta_t/s and,
-    relative to the water arriving at U, w = rho (theta_t + U theta_xi)/s
-    = (1 - beta) v (the wave is stationary in the water at U = V).
-      - Drag-like term: normal force -1/2 rho Cy dA w|w| n, rate of work
-        P_D = 1/2 rho Cy dA w|w| v, summed over all elements.
-      - Added mass: the reactive normal force per unit length
-        -(d/dt + U d/dxi)(m w) (Lighthill), m_j = Ca rho (pi/4) Hf (Hf/M)
-        per element strip (Ca = 1: the strip added mass rho pi Hf^2/4 of a
-        plate of height Hf, spread evenly over its height). Along the fin
-        it is in quadrature with v and does no mean work; its cycle mean
-        is the lateral momentum shed at the trailing edge,
-        P_A = U sum_j m_j <w v> at xi = Lf.
-    Cycle means <.> over K samples t_k = (k + 1/2)/(K f). With
-    S_D = <sum dA |v|^3> and S_A = sum_j m_j <v^2>, which do not depend on U,
+    Lateral power and efficiency: the model of "Force scaling and
+    efficiency of elongated median fin propulsion" (the ribbon-fin robot
+    study, swimFoam's seed 004), Sec. 2.6, Eqs. 10-16. The fin is cut
+    into N rays (strips of width dx = Lf/N centred at xi_i = (i - 1/2) Lf/N)
+    of M elements each (height dz = Hf/M, centred at the distances
+    z_j = (j - 1/2) dz from the base). An element moves with its ray, on a
+    circle of radius z_j: speed v = z theta_t, acceleration
+    a = z theta_tt. The force that drives it (Eqs. 11-13) is
 
-        <P_lat> = (1 - beta) [1/2 rho Cy |1 - beta| S_D + U S_A]
+        F = 1/2 Cy rho v|v| dx dz + Ca (pi/4) rho dx dz^2 a
 
-    and the efficiency, useful power over the lateral power,
+    (a drag opposing the motion, and the added mass of a plate dz high;
+    Ca = 1 is the seed's Eq. 13), its power P_i = F v (Eq. 10), and the
+    fin's lateral power P_lat(t) = sum_i P_i(t) (Eq. 14). Its effective
+    value is the root mean square over a period (Eq. 15), from K samples
+    t_k = (k + 1/2)/(K f):
 
-        eta(beta) = T U/<P_lat> = a beta (1 - beta)/(c (1 - beta) + b beta)
+        P_lat,rms = sqrt(<P_lat^2>)
 
-    with a = 1/2 Cx rho Ae V^3, b = V S_A, c = 1/2 rho Cy S_D for beta in
-    (0, 1). It peaks at beta* = 1/(1 + sqrt(b/c)) with eta_max =
-    a/(sqrt(b) + sqrt(c))^2 (exact for the discretised sums). For small
-    amplitudes (s -> 1), many elements and samples:
-    S_D -> Lf (Hf^4/4)(2 pi f thetaMax)^3 4/(3 pi) and
-    S_A -> Ca rho (pi/4) Hf (Hf^3/3)(2 pi f thetaMax)^2/2.
-    The thrust law and the lateral forces are separate fits (Cx, Cy, Ca):
-    eta > 1 flags coefficients that do not belong together. Ca must be
-    positive: the drag term alone gives eta proportional to beta, without
-    an interior peak.
+    which does not depend on U. The total power is P_tot = T U + P_lat,rms
+    and the efficiency (Eq. 16)
+
+        eta = T U/(T U + P_lat,rms)
+
+    With T U = a beta (1 - beta)^2 for beta = U/V in [0, 1], a = 1/2 Cx rho
+    Ae V^3, eta = a beta (1 - beta)^2/(a beta (1 - beta)^2 + P_lat,rms):
+    zero at U = 0 and at U = V, and d eta/d beta = 0 where
+    d(beta (1 - beta)^2)/d beta = (1 - beta)(1 - 3 beta) = 0, so the peak
+    is at U/V = 1/3 for any coefficients, with
+    eta_max = (4 a/27)/(4 a/27 + P_lat,rms). eta does not depend on f:
+    T U and P_lat both scale with f^3.
+
+    Notes on the model, not the seed's words: the drag term's power is
+    1/2 Cy rho |v|^3 dA >= 0; for a whole number of waves on the fin (in
+    the limit of many rays) it is constant in time and the added-mass power
+    sums to zero over the fin, so P_lat,rms is the drag term's mean. The added mass of Eq. 13 scales
+    with the element height dz: its part of P_lat vanishes as M grows
+    (the seed does not state its element count).
+
+    Defaults: Cx = 0.5 (the robot's average force measurements, seed 004
+    Fig. 6) and CD = 0.76 (the robot's towed hull, seed 004 Fig. 10); Cy
+    has no default (the seed uses Cy/Cx = 1 and 3.8, Fig. 8b).
 
 Usage
     \verbatim
@@ -77,11 +83,11 @@ Usage
         frequency       1;          // f [Hz] > 0
         finWaves        2;          // Lf/lambda > 0; or instead
         // wavelength   0.15;       //   lambda [m] > 0
-        Cx              1;          // thrust coefficient > 0
-        Cy              1;          // lateral drag coefficient > 0
-        addedMassCoefficient 1;     // Ca > 0
+        Cx              0.5;        // thrust coefficient > 0; default 0.5
+        Cy              0.5;        // lateral force coefficient > 0
+        addedMassCoefficient 1;     // Ca >= 0 on Eq. 13; default 1
         hullFrontalArea 0.00796;    // Ap [m^2] > 0
-        hullDragCoefficient 0.4;    // CD > 0 (on Ap)
+        hullDragCoefficient 0.76;   // CD > 0 (on Ap); default 0.76
         rays            16;         // N >= 1; default 16
         rayElements     20;         // M >= 1; default 20
         samplesPerPeriod 64;        // K >= 4; default 64
@@ -100,7 +106,6 @@ SourceFiles
 
 #include "dictionary.H"
 #include "List.H"
-#include "Pair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -111,18 +116,6 @@ class ribbonFinEstimate
 {
 public:
 
-    //- Cycle-mean lateral power, split by term [W]
-    struct lateralPower
-    {
-        scalar drag;
-        scalar addedMass;
-
-        scalar total() const
-        {
-            return drag + addedMass;
-        }
-    };
-
     //- One point of the efficiency curve
     struct curvePoint
     {
@@ -130,7 +123,7 @@ public:
         scalar speed;
         scalar thrust;
         scalar usefulPower;
-        lateralPower lateral;
+        scalar totalPower;
         scalar efficiency;
     };
 
@@ -170,9 +163,11 @@ private:
         //- Number of points of the efficiency curve
         label slipPoints_;
 
-        //- S_D = <sum dA |v|^3> [m^5/s^3] and S_A = sum_j m_j <v^2> [N]
-        scalar dragSum_;
-        scalar addedMassSum_;
+        //- RMS over a period of the lateral power, of its drag and its
+        //  added-mass term [W]
+        scalar lateralPower_;
+        scalar dragPower_;
+        scalar addedMassPower_;
 
 
     // Private Member Functions
@@ -189,17 +184,8 @@ private:
             label minValue
         );
 
-        //- Normal velocity v = rho theta_t/s [m/s] and area stretch s of
-        //  the fin surface at the ray phase cos(omega t - k xi) and at the
-        //  distance rho from the base
-        Pair<scalar> surfaceMotion
-        (
-            const scalar cosPhase,
-            const scalar rho
-        ) const;
-
-        //- S_D and S_A from the element and time discretisation
-        void sumLateralMotion();
+        //- The RMS powers from the element and time discretisation
+        void sumLateralPower();
 
 
 public:
@@ -281,21 +267,36 @@ public:
             scalar strouhal(const scalar U) const;
 
 
-        // Lateral power and efficiency
+        // Lateral power and efficiency (seed 004 Eqs. 10-16)
 
-            //- Cycle-mean lateral power at the speed U [W]
-            lateralPower meanLateralPower(const scalar U) const;
+            //- P_lat,rms = sqrt(<P_lat^2>) over a period [W]
+            scalar lateralPower() const
+            {
+                return lateralPower_;
+            }
 
-            //- The curve point at the slip beta in (0, 1)
+            //- RMS over a period of the drag and of the added-mass term
+            //  alone [W] (for information: RMS values do not add)
+            scalar dragPower() const
+            {
+                return dragPower_;
+            }
+
+            scalar addedMassPower() const
+            {
+                return addedMassPower_;
+            }
+
+            //- The curve point at the slip beta >= 0
             curvePoint evaluate(const scalar beta) const;
 
-            //- eta = T U/<P_lat> at the slip beta in (0, 1)
+            //- eta = T U/(T U + P_lat,rms) at the slip beta >= 0
             scalar efficiency(const scalar beta) const;
 
             //- The curve at beta = k/(n + 1), k = 1 .. n
             List<curvePoint> efficiencyCurve() const;
 
-            //- The point of largest efficiency, beta* = 1/(1 + sqrt(b/c))
+            //- The point of largest efficiency, beta* = 1/3
             curvePoint peakEfficiency() const;
 };
 
