@@ -34,8 +34,11 @@ def foam_dictionary(path, *args):
 
 
 def value(path, entry):
-    """The value of an entry as foamDictionary writes it (a string)."""
-    return foam_dictionary(path, "-entry", entry, "-value")
+    """The value of an entry as foamDictionary writes it (a string), with
+    17 significant digits (foamDictionary's default, 6, would round
+    numbers)."""
+    return foam_dictionary(path, "-precision", "17", "-entry", entry,
+                           "-value")
 
 
 def scalar(path, entry):

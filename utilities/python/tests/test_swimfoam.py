@@ -157,7 +157,8 @@ swimmerMotionCoeffs
         /* wavelength 7; (a comment) */
         wavelength  $lambda;   // lambda [m]
         frequency   2;
-        direction   (-1 0 0);
+        amplitudeOfHeave 0.7957747155;
+        direction   (-1 0 0.3333333333333333);
     }
 }
 """
@@ -177,11 +178,13 @@ def test_dictionary_through_foamDictionary(dictionary):
     assert k.scalar("length") == 0.2
     assert math.isclose(k.scalar("wavelength"), 0.19, rel_tol=1e-12)
     assert k.scalar("frequency") == 2
-    assert k.vector("direction") == (-1, 0, 0)
+    # every digit, not foamDictionary's default 6
+    assert k.scalar("amplitudeOfHeave") == 0.7957747155
+    assert k.vector("direction") == (-1, 0, 0.3333333333333333)
     assert k.found("frequency") and not k.found("amplitude")
     assert k.scalar("amplitude", default=0.1) == 0.1
     assert set(k.keywords()) == {"type", "length", "wavelength", "frequency",
-                                 "direction"}
+                                 "amplitudeOfHeave", "direction"}
 
 
 def test_dictionary_errors_name_the_entry(dictionary):
