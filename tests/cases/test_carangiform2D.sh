@@ -36,11 +36,11 @@ run "$solver"
 half=$(ls -d 0.[0-9]* | sort -g | head -1)
 end=$(ls -d 0.[0-9]* | sort -g | tail -1)
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "body state or motion wrong"
-import sys, numpy as np, foamio
+import sys, numpy as np, foamio, swimfoam
 end = sys.argv[1]
-rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert np.isfinite(rows).all(), "non-finite body history"
-t, x, u, F = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 6]
+rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert np.isfinite(rows.array()).all(), "non-finite body history"
+t, x, u, F = rows["time"], rows["position"], rows["speed"], rows["F"]
 # once the wave runs at full amplitude (t >= 0.05) the body swims forward
 # (the force itself changes sign within a period)
 late = t >= 0.05
@@ -52,9 +52,7 @@ X = foamio.read_vector_list("constant/polyMesh/points")
 P = foamio.read_vector_list(f"{end}/polyMesh/points")
 moved = np.abs(P - X).max(axis=1) > 0
 dx = P[moved, 0] - X[moved, 0]
-state = dict(l.split()[:2] for l in open(f"{end}/uniform/swimmerBodyState")
-             if l.split()[:1] in (["position"],))
-pos = float(state["position"].rstrip(";"))
+pos = swimfoam.scalar(f"{end}/uniform/swimmerBodyState", "position")
 print(f"{moved.sum()} moved points, x displacement {dx.min():.3e} to {dx.max():.3e}, "
       f"body position {pos:.3e}")
 assert np.abs(dx + pos).max() < 1e-12*max(1, pos) + 1e-15
@@ -67,13 +65,10 @@ rm -rf "$end"
 LOGSUFFIX=.restart run "$solver"
 "$SWIMFOAM_PYTHON" - "$end" "$WORK/carangiform2D.state" <<'PY' || fail "restart body state differs"
 import sys
+import swimfoam
 def state(path):
-    entries = {}
-    for line in open(path):
-        w = line.replace(";", " ").split()
-        if len(w) == 2 and w[0] in ("time", "position", "velocity", "acceleration"):
-            entries[w[0]] = float(w[1])
-    return entries
+    return {k: swimfoam.scalar(path, k)
+            for k in ("time", "position", "velocity", "acceleration")}
 a, b = state(sys.argv[1] + "/uniform/swimmerBodyState"), state(sys.argv[2])
 assert a.keys() == b.keys() and len(a) == 4, (a, b)
 d = max(abs(a[k] - b[k])/max(abs(b[k]), 1e-300) for k in a)
@@ -90,12 +85,12 @@ mpirun -np 2 "$solver" -parallel > "log.$solver.parallel" 2>&1 \
     || fail "parallel $solver"
 "$SWIMFOAM_PYTHON" - "$WORK/carangiform2D/postProcessing/swimmerMotion/0/body.dat" <<'PY' \
     || fail "decomposed body velocity differs from serial"
-import sys, numpy as np
-s = np.loadtxt(sys.argv[1])
-p = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert s.shape == p.shape, (s.shape, p.shape)
-du = np.abs(p[:, 2] - s[:, 2]).max()/np.abs(s[:, 2]).max()
-dF = np.abs(p[:, 6] - s[:, 6]).max()/np.abs(s[:, 6]).max()
+import sys, numpy as np, swimfoam
+s = swimfoam.read_table(sys.argv[1])
+p = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert s.array().shape == p.array().shape, (s.array().shape, p.array().shape)
+du = np.abs(p["speed"] - s["speed"]).max()/np.abs(s["speed"]).max()
+dF = np.abs(p["F"] - s["F"]).max()/np.abs(s["F"]).max()
 print(f"serial vs 2 ranks: body velocity relative difference {du:.2e}, force {dF:.2e}")
 # measured 6e-12 for both with the converged linear solvers
 assert du < 1e-6

@@ -46,14 +46,14 @@ pass "moved mesh at t = $end: checkMesh OK"
 # the time selected)
 run surfaceMeshExtract -patches '(ray)' -latestTime rayEnd.obj
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "body state or ray surface wrong"
-import sys, math, numpy as np, foamio
+import sys, math, numpy as np, foamio, swimfoam
 end = float(sys.argv[1])
-rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert rows.ndim == 2 and len(rows) >= 3 and np.isfinite(rows).all(), "non-finite body history"
-print(f"{len(rows)} steps; at t = {rows[-1,0]:g}: position {rows[-1,1]:.3e} m, "
-      f"speed {rows[-1,2]:.3e} m/s, force {rows[-1,6]:.3e} N "
-      f"(pressure {rows[-1,4]:.3e}, viscous {rows[-1,5]:.3e})")
-assert np.abs(rows[:, 6]).max() > 0, "no force on the ray"
+rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert rows.rows() >= 3 and np.isfinite(rows.array()).all(), "non-finite body history"
+print(f"{rows.rows()} steps; at t = {rows["time"][-1]:g}: position {rows["position"][-1]:.3e} m, "
+      f"speed {rows["speed"][-1]:.3e} m/s, force {rows["F"][-1]:.3e} N "
+      f"(pressure {rows["Fpressure"][-1]:.3e}, viscous {rows["Fviscous"][-1]:.3e})")
+assert np.abs(rows["F"]).max() > 0, "no force on the ray"
 
 def obj(path):
     return np.array([[float(v) for v in l.split()[1:4]]
@@ -67,13 +67,7 @@ idx = np.array([label[tuple(p)] for p in S])
 X, P = X0[idx], P0[idx]
 assert len(X) > 100
 
-state = {}
-for line in open(f"{sys.argv[1]}/uniform/swimmerBodyState"):
-    w = line.replace(";", " ").split()
-    if len(w) == 2:
-        try: state[w[0]] = float(w[1])
-        except ValueError: pass
-pos = state["position"]
+pos = swimfoam.scalar(f"{sys.argv[1]}/uniform/swimmerBodyState", "position")
 
 # cownoseRay arc model (kinematics.md 1), the tutorial's parameters; the
 # ray's surface is within innerDistance of itself, so weight 1
@@ -110,13 +104,13 @@ mpirun -np 2 "$solver" -parallel > "log.$solver.parallel" 2>&1 \
     || { tail -20 "log.$solver.parallel"; fail "parallel $solver"; }
 "$SWIMFOAM_PYTHON" - "$WORK/cownoseRay/postProcessing/swimmerMotion/0/body.dat" <<'PY' \
     || fail "decomposed body history differs from serial"
-import sys, numpy as np
-s = np.loadtxt(sys.argv[1])
-p = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert s.shape == p.shape and np.isfinite(p).all(), (s.shape, p.shape)
-dF = np.abs(p[:, 6] - s[:, 6]).max()/np.abs(s[:, 6]).max()
-du = np.abs(p[:, 2] - s[:, 2]).max()/np.abs(s[:, 2]).max()
-dx = np.abs(p[:, 1] - s[:, 1]).max()/max(np.abs(s[:, 1]).max(), 1e-300)
+import sys, numpy as np, swimfoam
+s = swimfoam.read_table(sys.argv[1])
+p = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert s.array().shape == p.array().shape and np.isfinite(p.array()).all(), (s.array().shape, p.array().shape)
+dF = np.abs(p["F"] - s["F"]).max()/np.abs(s["F"]).max()
+du = np.abs(p["speed"] - s["speed"]).max()/np.abs(s["speed"]).max()
+dx = np.abs(p["position"] - s["position"]).max()/max(np.abs(s["position"]).max(), 1e-300)
 print(f"serial vs 2 ranks: force {dF:.2e}, speed {du:.2e}, position {dx:.2e} (relative)")
 # v1912 overset picks donors per processor: forces differ ~5e-4
 # measured: force 5.5e-4, speed 4.9e-4, position 2.6e-3 (of its largest

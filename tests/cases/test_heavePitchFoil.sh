@@ -26,11 +26,11 @@ cp -r . "$WORK/heavePitchFoilParallel"
 run overPimpleDyMFoam
 
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "points or power differ from the closed form"
-import glob, math, re
-import numpy as np, foamio
+import math
+import numpy as np, foamio, swimfoam
 h0, f, theta0, phase, Tr = 0.75, 0.2, math.radians(28.30), math.radians(-90), 0.2
 # the pitch axis as written (foamDictionary rewrote the file with 6 digits)
-xp = float(re.search(r"pitchAxis\s+([0-9.eE+-]+);", open("constant/dynamicMeshDict").read()).group(1))
+xp = swimfoam.scalar("constant/dynamicMeshDict", "swimmerMotionCoeffs/kinematics/pitchAxis")
 w = 2*math.pi*f
 ramp = lambda t: 0.5*(1 - np.cos(np.pi*np.minimum(t, Tr)/Tr))                 # cosine ramp
 rampDot = lambda t: np.where(t < Tr, 0.5*np.pi/Tr*np.sin(np.pi*np.minimum(t, Tr)/Tr), 0)
@@ -60,11 +60,8 @@ assert F.shape[0] == 10 and np.isfinite(F).all() and np.isfinite(M).all()
 # the rigid motion's v_def = hdot e_y + thetadot e_z ^ (x - x_p), so
 # P_in = -(F_y hdot + M_z thetadot) with the moment about the (moving)
 # pitch axis
-path = glob.glob("postProcessing/swimPerf/0/swimmingPerformance.dat")[0]
-cols = [m.group(1) for m in (re.match(r"#\s+\d+\s+(\S+)\s+\[", l) for l in open(path)) if m]
-P = np.array([[float(v) for v in l.split()] for l in open(path)
-              if l.strip() and not l.startswith("#")])
-tP, Pin = P[:, cols.index("time")], P[:, cols.index("Pin")]
+P = swimfoam.read_table("postProcessing/swimPerf/0/swimmingPerformance.dat")
+tP, Pin = P["time"], P["Pin"]
 t = F[:, 0]
 r, rd = ramp(t), rampDot(t)
 hdot = h0*(rd*np.sin(w*t) + r*w*np.cos(w*t))

@@ -72,13 +72,14 @@ run overPimpleDyMFoam
 
 end=$(ls -d 0.[0-9]* | sort -g | tail -1)
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "points or forces wrong"
-import sys, numpy as np, foamio
+import sys, numpy as np, foamio, swimfoam
 end = sys.argv[1]
-perf = np.loadtxt("postProcessing/swimPerf/0/swimmingPerformance.dat")
+perf = swimfoam.read_table("postProcessing/swimPerf/0/swimmingPerformance.dat")
 # the start time and the 12 steps
-assert np.isfinite(perf).all() and len(perf) == 13, perf.shape
-print(f"{len(perf)} steps: net force {perf[-1, 6]:.4e} N (thrust {perf[-1, 7]:.3e}, "
-      f"drag {perf[-1, 8]:.3e}), lateral {perf[-1, 9]:.3e} N, P_in {perf[-1, 18]:.3e} W")
+assert np.isfinite(perf.array()).all() and perf.rows() == 13, perf.rows()
+last = perf.last()
+print(f"{perf.rows()} steps: net force {last['F']:.4e} N (thrust {last['T']:.3e}, "
+      f"drag {last['D']:.3e}), lateral {last['Flat']:.3e} N, P_in {last['Pin']:.3e} W")
 X = foamio.read_vector_list("constant/polyMesh/points")
 background = int(open("log.blockMesh").read().split("nPoints:")[1].split()[0])
 time = float(end)
@@ -111,20 +112,21 @@ mpirun -np 2 overPimpleDyMFoam -parallel > log.overPimpleDyMFoam.parallel 2>&1 \
 run reconstructPar -latestTime
 "$SWIMFOAM_PYTHON" - "$WORK/mackerelStrouhalSweep" "$end" <<'PY' \
     || fail "decomposed run differs from serial"
-import sys, numpy as np, foamio
+import sys, numpy as np, foamio, swimfoam
 serial, end = sys.argv[1], sys.argv[2]
-s = np.loadtxt(serial + "/postProcessing/swimPerf/0/swimmingPerformance.dat")
-p = np.loadtxt("postProcessing/swimPerf/0/swimmingPerformance.dat")
-assert s.shape == p.shape, (s.shape, p.shape)
+s = swimfoam.read_table(serial + "/postProcessing/swimPerf/0/swimmingPerformance.dat")
+p = swimfoam.read_table("postProcessing/swimPerf/0/swimmingPerformance.dat")
+assert s.array().shape == p.array().shape, (s.array().shape, p.array().shape)
 # After the impulsive start (steps 3 to 12): the force vector (net force
 # along the swimming direction, lateral force) per step relative to its
 # magnitude, and the means over those steps of both components. v1912's
 # overset stencil picks donors per processor, and the decomposition cuts
 # through the body here: measured up to 8e-3 per step (the hole-switching
 # spikes), 1.8e-3 and 3.7e-3 in the means
-s, p = s[3:], p[3:]
-step = (np.hypot(p[:, 6] - s[:, 6], p[:, 9] - s[:, 9])/np.hypot(s[:, 6], s[:, 9])).max()
-mean = [abs(p[:, k].mean() - s[:, k].mean())/abs(s[:, k].mean()) for k in (6, 9)]
+after = np.arange(s.rows()) >= 3
+s, p = s.select(after), p.select(after)
+step = (np.hypot(p["F"] - s["F"], p["Flat"] - s["Flat"])/np.hypot(s["F"], s["Flat"])).max()
+mean = [abs(p[k].mean() - s[k].mean())/abs(s[k].mean()) for k in ("F", "Flat")]
 dx = np.abs(foamio.read_vector_list(f"{end}/polyMesh/points")
             - foamio.read_vector_list(f"{serial}/{end}/polyMesh/points")).max()
 print(f"serial vs 2 ranks: force per step {step:.1e}, means: net {mean[0]:.1e}, "
@@ -143,13 +145,15 @@ for e in "adjustTimeStep no" "deltaT 0.002" "endTime 0.006" "writeControl timeSt
 done
 run overPimpleDyMFoam
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "St = 0 moved the body or gave non-finite forces"
-import numpy as np, foamio
-perf = np.loadtxt("postProcessing/swimPerf/0/swimmingPerformance.dat")
+import numpy as np, foamio, swimfoam
+perf = swimfoam.read_table("postProcessing/swimPerf/0/swimmingPerformance.dat")
 dx = np.abs(foamio.read_vector_list("0.006/polyMesh/points")
             - foamio.read_vector_list("constant/polyMesh/points")).max()
-print(f"rigid body: {len(perf)} steps, net force {perf[-1, 6]:.4e} N (drag < 0), "
-      f"P_in {perf[-1, 18]:.1e} W, max point displacement {dx:.1e}")
-assert np.isfinite(perf[:, :19]).all() and perf[-1, 6] < 0 and dx == 0 and len(perf) == 4
-assert np.abs(perf[:, 18]).max() == 0       # no deformation, no input power
+print(f"rigid body: {perf.rows()} steps, net force {perf['F'][-1]:.4e} N (drag < 0), "
+      f"P_in {perf['Pin'][-1]:.1e} W, max point displacement {dx:.1e}")
+# every signal up to the input power (the later ones are ratios, nan at rest)
+upToPin = perf.names[:perf.names.index("Pin") + 1]
+assert np.isfinite(perf.array(*upToPin)).all() and perf["F"][-1] < 0 and dx == 0 and perf.rows() == 4
+assert np.abs(perf["Pin"]).max() == 0       # no deformation, no input power
 PY
 pass "St = 0: travellingWave with a zero envelope holds the body rigid, drag only"

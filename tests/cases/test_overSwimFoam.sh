@@ -54,10 +54,14 @@ for c in surgeOverset1 surgeOverset01; do
     "$SWIMFOAM_PYTHON" - "$volume" "$density" "$k" "$damping" "$tol" "$nOuter" <<'PY' || fail "$c: strong coupling"
 import sys
 import numpy as np
+import swimfoam
 volume, density, k, c, tol = map(float, sys.argv[1:6])
 nOuter = int(sys.argv[6])
 m = volume*density
-t, x, v, a, Fp, Fv, F, it, res = np.loadtxt("postProcessing/swimmerMotion/0/body.dat").T
+body = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+t, x, v, a, F, it, res = (body[n] for n in (
+    "time", "position", "speed", "acceleration", "F", "couplingIterations",
+    "couplingResidual"))
 log = open("log.overSwimFoam").read()
 print(f"mass ratio {density:g} (m = {m:g} kg), {len(t)} steps to t = {t[-1]:g} s")
 
@@ -105,21 +109,20 @@ cp -r "$straight"/{0,2,constant,system} "$WORK/surgeOverset1Restart"/
 cd "$WORK/surgeOverset1Restart"
 LOGSUFFIX=.restart run overSwimFoam
 "$SWIMFOAM_PYTHON" - "$straight" <<'PY' || fail "restart differs from the uninterrupted run"
-import re, sys
+import sys
 import numpy as np
-import foamio
+import foamio, swimfoam
 straight = sys.argv[1]
 
 def state(case):
-    text = open(f"{case}/4/uniform/swimmerBodyState").read()
-    return {key: float(re.search(rf"\n{key}\s+(\S+);", text).group(1))
+    return {key: swimfoam.scalar(f"{case}/4/uniform/swimmerBodyState", key)
             for key in ("time", "position", "velocity", "acceleration")}
 
 # Differences relative to the range of each quantity over the run
-history = np.loadtxt(f"{straight}/postProcessing/swimmerMotion/0/body.dat")
-scale = {"position": abs(history[:, 1]).max(),
-         "velocity": abs(history[:, 2]).max(),
-         "acceleration": abs(history[:, 3]).max()}
+history = swimfoam.read_table(f"{straight}/postProcessing/swimmerMotion/0/body.dat")
+scale = {"position": abs(history["position"]).max(),
+         "velocity": abs(history["speed"]).max(),
+         "acceleration": abs(history["acceleration"]).max()}
 a, b = state(straight), state(".")
 assert a["time"] == b["time"]
 # v1912's restart of a moving overset mesh is not bit-exact (fields differ
@@ -152,12 +155,14 @@ mpirun -np 2 overSwimFoam -parallel > log.overSwimFoam.parallel 2>&1 || fail "pa
 "$SWIMFOAM_PYTHON" - "$straight" <<'PY' || fail "decomposed body differs from serial"
 import sys
 import numpy as np
-par = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-ser = np.loadtxt(f"{sys.argv[1]}/postProcessing/swimmerMotion/0/body.dat")[:len(par)]
-assert len(par) == 3 and np.allclose(par[:, 0], ser[:, 0], rtol=0, atol=1e-12)
-d = abs(par[:, 2] - ser[:, 2])/abs(ser[:, 2])
-for row, di in zip(par, d):
-    print(f"t = {row[0]:g}: U = {row[2]:.12e}, relative to serial {di:.2e}")
+import swimfoam
+par = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+ser = swimfoam.read_table(f"{sys.argv[1]}/postProcessing/swimmerMotion/0/body.dat")
+n = par.rows()
+assert n == 3 and np.allclose(par["time"], ser["time"][:n], rtol=0, atol=1e-12)
+d = abs(par["speed"] - ser["speed"][:n])/abs(ser["speed"][:n])
+for tp, up, di in zip(par["time"], par["speed"], d):
+    print(f"t = {tp:g}: U = {up:.12e}, relative to serial {di:.2e}")
 assert d.max() <= 1e-6
 PY
 pass "decomposed run follows the serial body"

@@ -52,12 +52,12 @@ grep -E "Max skewness|non-orthogonality Max" log.checkMesh.moved
 
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "forces or moved points wrong"
 import math, sys
-import numpy as np, foamio
+import numpy as np, foamio, swimfoam
 end = sys.argv[1]
-rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert np.isfinite(rows).all(), "non-finite force history"
-assert (rows[:, 1:4] == 0).all(), "a tethered body moved"
-print(f"{len(rows)} rows; force along -x: first {rows[0, 6]:.3e} N, last {rows[-1, 6]:.3e} N")
+rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert np.isfinite(rows.array()).all(), "non-finite force history"
+assert (rows.array("position", "speed", "acceleration") == 0).all(), "a tethered body moved"
+print(f"{rows.rows()} rows; force along -x: first {rows['F'][0]:.3e} N, last {rows['F'][-1]:.3e} N")
 Lf, Hf, Hb, theta_max, f, lam, Tr = 0.30, 0.077, 0.05, math.radians(30), 1.0, 0.15, 0.04
 t = float(end)
 r = 1.0 if t >= Tr else 0.5*(1 - math.cos(math.pi*t/Tr))
@@ -116,8 +116,8 @@ assert abs(A/2/exact - 1) < 5e-3
 ff = foamio.read_force_dat("postProcessing/forcesFin/0/force.dat")
 fh = foamio.read_force_dat("postProcessing/forcesHull/0/force.dat")
 assert np.isfinite(fh).all() and len(fh) == len(ff)
-common = np.intersect1d(np.round(rows[:, 0], 9), np.round(ff[:, 0], 9))
-F_body = rows[np.isin(np.round(rows[:, 0], 9), common), 6]
+common = np.intersect1d(np.round(rows["time"], 9), np.round(ff[:, 0], 9))
+F_body = rows["F"][np.isin(np.round(rows["time"], 9), common)]
 F_fo = -ff[np.isin(np.round(ff[:, 0], 9), common), 1]
 dF = np.abs(F_body - F_fo).max()/np.abs(F_fo).max()
 print(f"{len(common)} steps: fin force, motion solver vs forces function object: "
@@ -132,11 +132,11 @@ mpirun -np 2 "$solver" -parallel > "log.$solver.parallel" 2>&1 \
     || fail "parallel $solver"
 "$SWIMFOAM_PYTHON" - "$WORK/ribbonFin/postProcessing/swimmerMotion/0/body.dat" <<'PY' \
     || fail "decomposed force history differs from serial"
-import sys, numpy as np
-s = np.loadtxt(sys.argv[1])
-p = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert s.shape == p.shape and np.isfinite(p).all(), (s.shape, p.shape)
-dF = np.abs(p[:, 6] - s[:, 6]).max()/np.abs(s[:, 6]).max()
+import sys, numpy as np, swimfoam
+s = swimfoam.read_table(sys.argv[1])
+p = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert s.array().shape == p.array().shape and np.isfinite(p.array()).all(), (s.array().shape, p.array().shape)
+dF = np.abs(p["F"] - s["F"]).max()/np.abs(s["F"]).max()
 print(f"serial vs 2 ranks: force relative difference {dF:.2e}")
 # one mesh, no overset: the difference is the linear solvers' tolerance
 assert dF < 1e-5
@@ -169,20 +169,15 @@ run "$solver"
 end=$(ls -d 0.[0-9]* | sort -g | tail -1)
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "self-propelled body state or points wrong"
 import math, sys
-import numpy as np, foamio
+import numpy as np, foamio, swimfoam
 end = sys.argv[1]
-rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert np.isfinite(rows).all(), "non-finite body history"
-t, x, u, F = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 6]
+rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert np.isfinite(rows.array()).all(), "non-finite body history"
+t, x, u, F = rows["time"], rows["position"], rows["speed"], rows["F"]
 print(f"{len(t)} rows; t = {t[-1]:g}: position {x[-1]:.3e} m, speed {u[-1]:.3e} m/s, "
       f"force {F[-1]:.3e} N")
 assert u[-1] > 0 and x[-1] > 0
-state = {}
-for line in open(f"{end}/uniform/swimmerBodyState"):
-    w = line.replace(";", " ").split()
-    if len(w) == 2:
-        state[w[0]] = w[1]
-pos = float(state["position"])
+pos = swimfoam.scalar(f"{end}/uniform/swimmerBodyState", "position")
 X = foamio.read_vector_list("constant/polyMesh/points")
 P = foamio.read_vector_list(f"{end}/polyMesh/points")
 Lf, Hf, Hb, theta_max, f, lam, Tr = 0.30, 0.077, 0.05, math.radians(30), 1.0, 0.15, 0.04
@@ -216,7 +211,7 @@ assert err < 1e-12 and err_far < 1e-12 and err_hull < 1e-12 and hull.sum() > 200
 # function objects' sum
 ff = foamio.read_force_dat("postProcessing/forcesFin/0/force.dat")
 fh = foamio.read_force_dat("postProcessing/forcesHull/0/force.dat")
-tb = np.round(rows[:, 0], 9)
+tb = np.round(rows["time"], 9)
 tf = np.round(ff[:, 0], 9)
 common = np.intersect1d(tb, tf)
 F_fo = -(ff[np.isin(tf, common), 1] + fh[np.isin(tf, common), 1])

@@ -67,11 +67,11 @@ pass "moved mesh OK; counterflow: inlet ahead of the fish, inflow 0.05 m/s again
 
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "body state or moved points wrong"
 import math, sys
-import numpy as np, foamio
+import numpy as np, foamio, swimfoam
 end = sys.argv[1]
-rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert np.isfinite(rows).all(), "non-finite body history"
-t, x, u, F = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 6]
+rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert np.isfinite(rows.array()).all(), "non-finite body history"
+t, x, u, F = rows["time"], rows["position"], rows["speed"], rows["F"]
 print(f"{len(t)} rows; t = {t[-1]:g}: position {x[-1]:.3e} m, speed {u[-1]:.3e} m/s, "
       f"first force {F[0]:.3e} N, last {F[-1]:.3e} N")
 # the first step: the body at rest in the +x counterflow, the wave at 1/50
@@ -81,12 +81,7 @@ assert F[0] < 0
 # rigid surge along -x
 L, lam, f, a_rate = 0.3, 0.285, 2.0, 10.0
 time = float(end)
-state = {}
-for line in open(f"{end}/uniform/swimmerBodyState"):
-    w = line.replace(";", " ").split()
-    if len(w) == 2:
-        state[w[0]] = w[1]
-pos = float(state["position"])
+pos = swimfoam.scalar(f"{end}/uniform/swimmerBodyState", "position")
 X = foamio.read_vector_list("constant/polyMesh/points")
 P = foamio.read_vector_list(f"{end}/polyMesh/points")
 moved = np.abs(P - X).max(axis=1) > 0
@@ -109,12 +104,12 @@ mpirun -np 2 "$solver" -parallel > "log.$solver.parallel" 2>&1 \
     || fail "parallel $solver"
 "$SWIMFOAM_PYTHON" - "$WORK/robotFishCounterflow/postProcessing/swimmerMotion/0/body.dat" <<'PY' \
     || fail "decomposed body history differs from serial"
-import sys, numpy as np
-s = np.loadtxt(sys.argv[1])
-p = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert s.shape == p.shape and np.isfinite(p).all(), (s.shape, p.shape)
-du = np.abs(p[:, 2] - s[:, 2]).max()/np.abs(s[:, 2]).max()
-dF = np.abs(p[:, 6] - s[:, 6]).max()/np.abs(s[:, 6]).max()
+import sys, numpy as np, swimfoam
+s = swimfoam.read_table(sys.argv[1])
+p = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert s.array().shape == p.array().shape and np.isfinite(p.array()).all(), (s.array().shape, p.array().shape)
+du = np.abs(p["speed"] - s["speed"]).max()/np.abs(s["speed"]).max()
+dF = np.abs(p["F"] - s["F"]).max()/np.abs(s["F"]).max()
 print(f"serial vs 2 ranks: body velocity relative difference {du:.2e}, force {dF:.2e}")
 # overset donors are chosen per processor in v1912: ~5e-4 at most
 assert du < 2e-3 and dF < 2e-3

@@ -28,22 +28,19 @@ run "$solver"
 
 end=$(ls -d 0.[0-9]* | sort -g | tail -1)
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "body state, forces or points wrong"
-import sys, numpy as np, foamio
+import sys, numpy as np, foamio, swimfoam
 end = sys.argv[1]
-rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-perf = np.loadtxt("postProcessing/swimPerf/0/swimmingPerformance.dat")
+rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+perf = swimfoam.read_table("postProcessing/swimPerf/0/swimmingPerformance.dat")
 # every column but the coefficients CT, CD, CF (nan at rest: q = 0)
-assert np.isfinite(rows).all() and np.isfinite(perf[:, :22]).all(), "non-finite output"
-t, x, u = rows[:, 0], rows[:, 1], rows[:, 2]
+signals = [n for n in perf.names if n not in ("CT", "CD", "CF")]
+assert np.isfinite(rows.array()).all() and np.isfinite(perf.array(*signals)).all(), "non-finite output"
+t, x, u = rows["time"], rows["position"], rows["speed"]
 print(f"{len(t)} rows; t = {t[-1]:g}: position {x[-1]:.3e} m, speed {u[-1]:.3e} m/s; "
-      f"|net force| <= {np.abs(perf[:, 6]).max():.3e} N, |lateral| <= {np.abs(perf[:, 9]).max():.3e} N")
+      f"|net force| <= {np.abs(perf["F"]).max():.3e} N, |lateral| <= {np.abs(perf["Flat"]).max():.3e} N")
 assert len(t) == 20 and x[-1] > 0 and u[-1] > 0    # head first once the wave runs
-state = {}
-for line in open(f"{end}/uniform/swimmerBodyState"):
-    w = line.replace(";", " ").split()
-    if len(w) == 2 and w[0] in ("time", "position"):
-        state[w[0]] = float(w[1])
-time, pos = state["time"], state["position"]
+time, pos = (swimfoam.scalar(f"{end}/uniform/swimmerBodyState", k)
+             for k in ("time", "position"))
 # Closed form: lateralShift of the Carling wave (xi clamped to the body),
 # a(xi) = 1/264 + (4/33) xi, lambda = L = 1, f = 1, cosine ramp over 0.05 s;
 # the C-grid carried by the surge displacement, -position along x
@@ -53,10 +50,11 @@ moved = np.abs(P - X).max(axis=1) > 0
 xi = np.clip(X[:, 0], 0, 1)
 # the envelope's coefficients as the case holds them (foamDictionary, which
 # set the ramp above, rewrote the dictionary with 6 digits)
-import re
-text = open("constant/dynamicMeshDict").read()
-c = [float(v) for v in re.search(
-    r"envelope\s+polynomial\s*\(\s*\(\s*(\S+)\s+0\s*\)\s*\(\s*(\S+)\s+1\s*\)", text).groups()]
+envelope = swimfoam.value("constant/dynamicMeshDict",
+                          "swimmerMotionCoeffs/kinematics/envelope")
+words = envelope.replace("(", " ").replace(")", " ").split()
+assert words[0] == "polynomial" and words[2::2] == ["0", "1"], envelope
+c = [float(words[1]), float(words[3])]
 assert abs(c[0] - 1/264) < 1e-6 and abs(c[1] - 4/33) < 1e-6, c
 a = c[0] + c[1]*xi
 r = 1.0 if time >= 0.05 else 0.5*(1 - np.cos(np.pi*time/0.05))
@@ -84,16 +82,16 @@ mpirun -np 2 "$solver" -parallel > "log.$solver.parallel" 2>&1 \
 run reconstructPar -latestTime
 "$SWIMFOAM_PYTHON" - "$WORK/selfPropelledEel2D" "$end" <<'PY' \
     || fail "decomposed run differs from serial"
-import sys, numpy as np, foamio
+import sys, numpy as np, foamio, swimfoam
 serial, end = sys.argv[1], sys.argv[2]
-s = np.loadtxt(serial + "/postProcessing/swimmerMotion/0/body.dat")
-p = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert s.shape == p.shape, (s.shape, p.shape)
-rel = lambda k: np.abs(p[:, k] - s[:, k]).max()/np.abs(s[:, k]).max()
-du, dF = rel(2), rel(6)
-ps = np.loadtxt(serial + "/postProcessing/swimPerf/0/swimmingPerformance.dat")
-pp = np.loadtxt("postProcessing/swimPerf/0/swimmingPerformance.dat")
-dL = np.abs(pp[:, 9] - ps[:, 9]).max()/np.abs(ps[:, 9]).max()
+s = swimfoam.read_table(serial + "/postProcessing/swimmerMotion/0/body.dat")
+p = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert s.array().shape == p.array().shape, (s.array().shape, p.array().shape)
+rel = lambda k: np.abs(p[k] - s[k]).max()/np.abs(s[k]).max()
+du, dF = rel("speed"), rel("F")
+ps = swimfoam.read_table(serial + "/postProcessing/swimPerf/0/swimmingPerformance.dat")
+pp = swimfoam.read_table("postProcessing/swimPerf/0/swimmingPerformance.dat")
+dL = np.abs(pp["Flat"] - ps["Flat"]).max()/np.abs(ps["Flat"]).max()
 dx = np.abs(foamio.read_vector_list(f"{end}/polyMesh/points")
             - foamio.read_vector_list(f"{serial}/{end}/polyMesh/points")).max()
 print(f"serial vs 2 ranks: body velocity {du:.1e}, forward force {dF:.1e}, "

@@ -60,15 +60,13 @@ run overPimpleDyMFoam
 
 end=$(ls -d 0.[0-9]* | sort -g | tail -1)
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "points differ from the rigid motion of the body wave"
-import sys, re, numpy as np, foamio
+import sys, numpy as np, foamio, swimfoam
 end = sys.argv[1]
-text = open(f"{end}/uniform/swimmerBodyState").read()
-def entry(key):
-    m = re.search(rf"^{key}\s+\(([^)]*)\)", text, re.M)
-    return np.array([float(v) for v in m.group(1).split()])
+stateFile = f"{end}/uniform/swimmerBodyState"
+entry = lambda key: np.array(swimfoam.vector(stateFile, key))
 c = entry("centreOfRotation")
 Q = entry("orientation").reshape(3, 3)
-t = float(re.search(r"^time\s+(\S+);", text, re.M).group(1))
+t = swimfoam.scalar(stateFile, "time")
 c0 = np.array([0.42, 0, 0])
 yaw = np.degrees(np.arctan2(Q[1, 0], Q[0, 0]))
 print(f"t = {t}: centre of rotation {c}, yaw {yaw:.4f} deg")
@@ -92,21 +90,17 @@ expected = c + (deformed - c0) @ Q.T
 err = np.abs(P[moved] - expected[moved]).max()
 print(f"{moved.sum()} moved points, max |x - (c + R (X + d - c0))| = {err:.2e}")
 assert err < 1e-12
-rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert np.isfinite(rows).all() and rows[-1, 1] > 0, "body does not swim forward"
+rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert np.isfinite(rows.array()).all() and rows["position"][-1] > 0, "body does not swim forward"
 PY
 pass "C-grid = closed-form wave carried by the sixDoF motion; the body recoils"
 
 state() {
     "$SWIMFOAM_PYTHON" - "$@" <<'PY'
-import sys, re, numpy as np
+import sys, numpy as np, swimfoam
 def read(path):
-    text = open(path).read()
-    out = []
-    for key in ("centreOfRotation", "velocity", "acceleration", "angularMomentum"):
-        m = re.search(rf"^{key}\s+\(([^)]*)\)", text, re.M)
-        out.append(np.array([float(v) for v in m.group(1).split()]))
-    return out
+    return [np.array(swimfoam.vector(path, key)) for key in
+            ("centreOfRotation", "velocity", "acceleration", "angularMomentum")]
 a, b = read(sys.argv[1]), read(sys.argv[2])
 d = max(np.abs(x - y).max()/max(np.abs(y).max(), 1e-300) for x, y in zip(a, b))
 print(f"{sys.argv[3]}: max relative difference of the body state {d:.1e}")

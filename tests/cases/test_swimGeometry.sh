@@ -48,7 +48,7 @@ done
     || fail "swimGeometry did not report all 7 surfaces closed and outward"
 
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "closed forms"
-import re, math, numpy as np
+import re, math, numpy as np, swimfoam
 log = open("log.swimGeometry").read()
 blocks = dict(re.findall(r"^(\w+) \(\w+\): .*?\n((?:    .*\n)+)", log, re.M))
 def num(name, key):
@@ -73,8 +73,8 @@ print(f"ray volume {Vr:.5g} m^3, half-size coarse ray x 8: {8*Vs:.5g}")
 assert abs(8*Vs/Vr - 1) < 0.05
 # profiles: closed polylines, counter-clockwise, area as printed
 for name, A in (("foil", a), ("cylinder", None)):
-    xy = np.loadtxt(f"constant/triSurface/{name}.csv", delimiter=",", skiprows=1)
-    x, y = xy[:, 0], xy[:, 1]
+    xy = swimfoam.read_csv(f"constant/triSurface/{name}.csv")
+    x, y = xy["x"], xy["y"]
     area = 0.5*np.sum(x*np.roll(y, -1) - np.roll(x, -1)*y)
     assert area > 0
     if A: assert abs(area/A - 1) < 1e-5   # A printed to 6 digits

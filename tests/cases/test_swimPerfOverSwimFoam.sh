@@ -26,15 +26,17 @@ DICT
 run overSwimFoam
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "swimmingPerformance differs from the body history"
 import numpy as np
-perf = np.loadtxt("postProcessing/swimPerf/0/swimmingPerformance.dat", comments="#")
-body = np.loadtxt("postProcessing/swimmerMotion/0/body.dat", comments="#")
-# body.dat: time x U a Fp Fv F ...; swimmingPerformance.dat: time x U a Fp Fv F ...
-common = np.intersect1d(np.round(perf[:, 0], 12), np.round(body[:, 0], 12))
+import swimfoam
+perf = swimfoam.read_table("postProcessing/swimPerf/0/swimmingPerformance.dat")
+body = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+# the same quantities by their names in the two files
+pairs = [("x", "position"), ("U", "speed"), ("a", "acceleration"),
+         ("Fp", "Fpressure"), ("Fv", "Fviscous"), ("F", "F")]
+common = np.intersect1d(np.round(perf["time"], 12), np.round(body["time"], 12))
 assert len(common) >= 15, len(common)
-p = perf[np.isin(np.round(perf[:, 0], 12), common)]
-b = body[np.isin(np.round(body[:, 0], 12), common)]
-scale = np.abs(b[:, 1:7]).max(axis=0)
-d = (np.abs(p[:, 1:7] - b[:, 1:7])/scale).max()
+p = perf.select(np.isin(np.round(perf["time"], 12), common))
+b = body.select(np.isin(np.round(body["time"], 12), common))
+d = max((np.abs(p[pn] - b[bn])/np.abs(b[bn]).max()).max() for pn, bn in pairs)
 print(f"{len(common)} steps: max relative difference (x, U, a, Fp, Fv, F) = {d:.2e}")
 assert d < 1e-9
 PY

@@ -25,19 +25,15 @@ pyCheck() {
         cat <<'PRELUDE'
 import numpy as np
 import foamio
+import swimfoam
 
 def table(path):
-    """Columns of a swimmingPerformance .dat file by the names of its last
-    header line."""
-    names = None
-    with open(path) as f:
-        for line in f:
-            if not line.startswith("#"):
-                break
-            names = line[1:].split()
-    data = np.loadtxt(path, comments="#", ndmin=2)
-    assert data.shape[1] == len(names), f"{path}: {data.shape[1]} columns, {len(names)} names"
-    return {n: data[:, i] for i, n in enumerate(names)}
+    """Columns of a swimmingPerformance .dat file by the names of its
+    header (every row complete)."""
+    t = swimfoam.read_table(path)
+    rows = sum(1 for l in open(path) if l.strip() and not l.startswith("#"))
+    assert t.rows() == rows, f"{path}: {rows - t.rows()} incomplete rows"
+    return t
 
 def maxRelDiff(a, b):
     """Largest difference of two tables' columns, relative to each column's

@@ -1,7 +1,10 @@
-"""Minimal readers of OpenFOAM files for swimFoam's case tests."""
+"""Minimal readers of OpenFOAM files for swimFoam's case tests; the
+postProcessing files through swimFoam's Python package."""
 import re
 
 import numpy as np
+
+import swimfoam
 
 
 def read_vector_list(path):
@@ -22,10 +25,6 @@ def read_vector_list(path):
 
 
 def read_force_dat(path):
-    """Rows of a v1912 forces function-object force.dat: time, total, p, v."""
-    rows = []
-    for line in open(path):
-        if line.startswith("#") or not line.strip():
-            continue
-        rows.append([float(x) for x in re.sub(r"[()]", " ", line).split()])
-    return np.array(rows)
+    """Rows of a v1912 forces function-object force.dat (or moment.dat):
+    time, total, pressure, viscous, by the columns of its header."""
+    return np.column_stack(list(swimfoam.read_table(path).values()))

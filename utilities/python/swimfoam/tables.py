@@ -45,6 +45,12 @@ class Table(dict):
         return Table({n: c[mask] for n, c in self.items()}, self.path,
                      self.header)
 
+    def array(self, *names):
+        """The columns (all, or those named) as a rows x columns array."""
+        names = names or self.names
+        return np.column_stack([self[n] for n in names]) if names else \
+            np.zeros((0, 0))
+
     def records(self):
         """The rows as a list of dicts of floats."""
         names = self.names
@@ -63,16 +69,21 @@ def column_names(line):
 def read_table(path):
     """A whitespace table with a commented header as a Table.
 
-    Rows whose number of values differs from the number of names (a line
-    cut short when a run was killed) are skipped."""
+    A last line with fewer or more values than names (cut short when a run
+    was killed while writing) is left out; such a line anywhere else is an
+    error. If a name repeats, its last column is kept."""
     header = []
     names = None
     rows = []
+    short = None
     with open(path) as f:
-        for line in f:
+        for number, line in enumerate(f, 1):
             stripped = line.strip()
             if not stripped:
                 continue
+            if short is not None:
+                raise ValueError("%s:%d: %d values, the header names %d"
+                                 % (path, short[0], short[1], len(names)))
             if stripped.startswith("#"):
                 header.append(stripped[1:].strip())
                 if not rows:
@@ -82,6 +93,7 @@ def read_table(path):
             if names is None:
                 raise ValueError("%s: no header line names the columns" % path)
             if len(values) != len(names):
+                short = (number, len(values))
                 continue
             rows.append([float(v) for v in values])
     if names is None:

@@ -50,6 +50,18 @@ def test_body_columns_by_header(tmp_path):
     np.testing.assert_array_equal(table["F"],
                                   table["Fpressure"] + table["Fviscous"])
     assert "direction (-1 0 0)" in table.header[0]
+    np.testing.assert_array_equal(table.array("time", "speed")[:, 1],
+                                  [2*t for t in times])
+    assert table.array().shape == (10, 9)
+
+
+def test_bad_row_inside_is_an_error(tmp_path):
+    path = tmp_path / "body.dat"
+    path.write_text(BODY_HEADER + "0.1 1 2\n"
+                    + " ".join(repr(v) for v in body_row(0.2)) + "\n")
+    with pytest.raises(ValueError, match="body.dat:3: 3 values, the header"
+                                         " names 9"):
+        swimfoam.read_table(str(path))
 
 
 def test_swimming_performance_columns(tmp_path):
