@@ -50,9 +50,9 @@ import sys, math, numpy as np, foamio, swimfoam
 end = float(sys.argv[1])
 rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
 assert rows.rows() >= 3 and np.isfinite(rows.array()).all(), "non-finite body history"
-print(f"{rows.rows()} steps; at t = {rows["time"][-1]:g}: position {rows["position"][-1]:.3e} m, "
-      f"speed {rows["speed"][-1]:.3e} m/s, force {rows["F"][-1]:.3e} N "
-      f"(pressure {rows["Fpressure"][-1]:.3e}, viscous {rows["Fviscous"][-1]:.3e})")
+print(f"{rows.rows()} steps; at t = {rows['time'][-1]:g}: position {rows['position'][-1]:.3e} m, "
+      f"speed {rows['speed'][-1]:.3e} m/s, force {rows['F'][-1]:.3e} N "
+      f"(pressure {rows['Fpressure'][-1]:.3e}, viscous {rows['Fviscous'][-1]:.3e})")
 assert np.abs(rows["F"]).max() > 0, "no force on the ray"
 
 def obj(path):

@@ -37,7 +37,7 @@ signals = [n for n in perf.names if n not in ("CT", "CD", "CF")]
 assert np.isfinite(rows.array()).all() and np.isfinite(perf.array(*signals)).all(), "non-finite output"
 t, x, u = rows["time"], rows["position"], rows["speed"]
 print(f"{len(t)} rows; t = {t[-1]:g}: position {x[-1]:.3e} m, speed {u[-1]:.3e} m/s; "
-      f"|net force| <= {np.abs(perf["F"]).max():.3e} N, |lateral| <= {np.abs(perf["Flat"]).max():.3e} N")
+      f"|net force| <= {np.abs(perf['F']).max():.3e} N, |lateral| <= {np.abs(perf['Flat']).max():.3e} N")
 assert len(t) == 20 and x[-1] > 0 and u[-1] > 0    # head first once the wave runs
 time, pos = (swimfoam.scalar(f"{end}/uniform/swimmerBodyState", k)
              for k in ("time", "position"))
