@@ -251,6 +251,8 @@ sed 's/type constant; value 3;/type ribbonFin;/' constantThrustDict > thrustWith
 expectFatal "needs the ribbonFin section" thrustWithoutFin
 sed 's/tolerances      (0.05 0.01);/tolerances      (0.05 2);/' constantThrustDict > badTolerance
 expectFatal "Keyword 'tolerances'" badTolerance
+sed 's/^ribbonFin$/ribonFin/' system/swimEstimateDict > misspelledSection
+expectFatal "Unknown estimate section 'ribonFin'" misspelledSection
 echo "FoamFile { version 2.0; format ascii; class dictionary; object x; }" > emptyDict
 expectFatal "No estimate section" emptyDict
 expectFatal "Cannot find the estimate dictionary" missingDict
