@@ -33,11 +33,11 @@ run "$solver"
 half=$(ls -d 0.[0-9]* | sort -g | head -1)
 end=$(ls -d 0.[0-9]* | sort -g | tail -1)
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "body state or motion wrong"
-import sys, numpy as np, foamio
+import sys, numpy as np, foamio, swimfoam
 end = sys.argv[1]
-rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert np.isfinite(rows).all(), "non-finite body history"
-t, x, u, F = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 6]
+rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert np.isfinite(rows.array()).all(), "non-finite body history"
+t, x, u, F = rows["time"], rows["position"], rows["speed"], rows["F"]
 # once the wave runs at full amplitude (t >= 0.05) the body swims forward
 # (the force itself changes sign within a period)
 late = t >= 0.05
@@ -49,9 +49,7 @@ X = foamio.read_vector_list("constant/polyMesh/points")
 P = foamio.read_vector_list(f"{end}/polyMesh/points")
 moved = np.abs(P - X).max(axis=1) > 0
 dx = P[moved, 0] - X[moved, 0]
-state = dict(l.split()[:2] for l in open(f"{end}/uniform/swimmerBodyState")
-             if l.split()[:1] in (["position"],))
-pos = float(state["position"].rstrip(";"))
+pos = swimfoam.scalar(f"{end}/uniform/swimmerBodyState", "position")
 print(f"{moved.sum()} moved points, x displacement {dx.min():.3e} to {dx.max():.3e}, "
       f"body position {pos:.3e}")
 assert np.abs(dx + pos).max() < 1e-12*max(1, pos) + 1e-15
@@ -64,13 +62,10 @@ rm -rf "$end"
 LOGSUFFIX=.restart run "$solver"
 "$SWIMFOAM_PYTHON" - "$end" "$WORK/carangiform2D.state" <<'PY' || fail "restart body state differs"
 import sys
+import swimfoam
 def state(path):
-    entries = {}
-    for line in open(path):
-        w = line.replace(";", " ").split()
-        if len(w) == 2 and w[0] in ("time", "position", "velocity", "acceleration"):
-            entries[w[0]] = float(w[1])
-    return entries
+    return {k: swimfoam.scalar(path, k)
+            for k in ("time", "position", "velocity", "acceleration")}
 a, b = state(sys.argv[1] + "/uniform/swimmerBodyState"), state(sys.argv[2])
 assert a.keys() == b.keys() and len(a) == 4, (a, b)
 d = max(abs(a[k] - b[k])/max(abs(b[k]), 1e-300) for k in a)
@@ -83,8 +78,8 @@ pass "restart from $half reproduces the body state at $end"
 
 cd "$WORK/carangiform2DParallel"
 runDecomposed "$solver"
-# body.dat: speed (column 2) and force (6); measured 6e-12 for both with
+# body.dat: speed and F; measured 6e-12 for both with
 # the converged linear solvers
 compareWithSerial "$WORK/carangiform2D/postProcessing/swimmerMotion/0/body.dat" \
-    postProcessing/swimmerMotion/0/body.dat speed=2:1e-6 force=6:1e-6
+    postProcessing/swimmerMotion/0/body.dat speed:1e-6 F:1e-6
 pass "2 ranks: body velocity matches serial"

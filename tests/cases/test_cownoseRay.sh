@@ -43,14 +43,14 @@ pass "moved mesh at t = $end: checkMesh OK"
 # the time selected)
 run surfaceMeshExtract -patches '(ray)' -latestTime rayEnd.obj
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "body state or ray surface wrong"
-import sys, math, numpy as np, foamio
+import sys, math, numpy as np, foamio, swimfoam
 end = float(sys.argv[1])
-rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert rows.ndim == 2 and len(rows) >= 3 and np.isfinite(rows).all(), "non-finite body history"
-print(f"{len(rows)} steps; at t = {rows[-1,0]:g}: position {rows[-1,1]:.3e} m, "
-      f"speed {rows[-1,2]:.3e} m/s, force {rows[-1,6]:.3e} N "
-      f"(pressure {rows[-1,4]:.3e}, viscous {rows[-1,5]:.3e})")
-assert np.abs(rows[:, 6]).max() > 0, "no force on the ray"
+rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert rows.rows() >= 3 and np.isfinite(rows.array()).all(), "non-finite body history"
+print(f"{rows.rows()} steps; at t = {rows['time'][-1]:g}: position {rows['position'][-1]:.3e} m, "
+      f"speed {rows['speed'][-1]:.3e} m/s, force {rows['F'][-1]:.3e} N "
+      f"(pressure {rows['Fpressure'][-1]:.3e}, viscous {rows['Fviscous'][-1]:.3e})")
+assert np.abs(rows["F"]).max() > 0, "no force on the ray"
 
 def obj(path):
     return np.array([[float(v) for v in l.split()[1:4]]
@@ -64,13 +64,7 @@ idx = np.array([label[tuple(p)] for p in S])
 X, P = X0[idx], P0[idx]
 assert len(X) > 100
 
-state = {}
-for line in open(f"{sys.argv[1]}/uniform/swimmerBodyState"):
-    w = line.replace(";", " ").split()
-    if len(w) == 2:
-        try: state[w[0]] = float(w[1])
-        except ValueError: pass
-pos = state["position"]
+pos = swimfoam.scalar(f"{sys.argv[1]}/uniform/swimmerBodyState", "position")
 
 # cownoseRay arc model (kinematics.md 1), the tutorial's parameters; the
 # ray's surface is within innerDistance of itself, so weight 1
@@ -103,10 +97,10 @@ pass "body state finite; ray surface = closed-form fin deformation + surge displ
 
 cd "$WORK/cownoseRayParallel"
 runDecomposed "$solver"
-# body.dat: force (column 6), speed (2), position (1). v1912 overset picks
+# body.dat: F, speed, position. v1912 overset picks
 # donors per processor: forces differ ~5e-4; measured: force 5.5e-4, speed
 # 4.9e-4, position 2.6e-3 (of its largest value; the position after the
 # first steps carries the early difference)
 compareWithSerial "$WORK/cownoseRay/postProcessing/swimmerMotion/0/body.dat" \
-    postProcessing/swimmerMotion/0/body.dat force=6:2e-3 speed=2:2e-3 position=1:5e-3
+    postProcessing/swimmerMotion/0/body.dat F:2e-3 speed:2e-3 position:5e-3
 pass "2 ranks: body history matches serial"

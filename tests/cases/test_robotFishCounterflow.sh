@@ -64,11 +64,11 @@ pass "moved mesh OK; counterflow: inlet ahead of the fish, inflow 0.05 m/s again
 
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "body state or moved points wrong"
 import math, sys
-import numpy as np, foamio
+import numpy as np, foamio, swimfoam
 end = sys.argv[1]
-rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert np.isfinite(rows).all(), "non-finite body history"
-t, x, u, F = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 6]
+rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert np.isfinite(rows.array()).all(), "non-finite body history"
+t, x, u, F = rows["time"], rows["position"], rows["speed"], rows["F"]
 print(f"{len(t)} rows; t = {t[-1]:g}: position {x[-1]:.3e} m, speed {u[-1]:.3e} m/s, "
       f"first force {F[0]:.3e} N, last {F[-1]:.3e} N")
 # the first step: the body at rest in the +x counterflow, the wave at 1/50
@@ -78,12 +78,7 @@ assert F[0] < 0
 # rigid surge along -x
 L, lam, f, a_rate = 0.3, 0.285, 2.0, 10.0
 time = float(end)
-state = {}
-for line in open(f"{end}/uniform/swimmerBodyState"):
-    w = line.replace(";", " ").split()
-    if len(w) == 2:
-        state[w[0]] = w[1]
-pos = float(state["position"])
+pos = swimfoam.scalar(f"{end}/uniform/swimmerBodyState", "position")
 X = foamio.read_vector_list("constant/polyMesh/points")
 P = foamio.read_vector_list(f"{end}/polyMesh/points")
 moved = np.abs(P - X).max(axis=1) > 0
@@ -102,8 +97,8 @@ pass "body state finite, first force is drag; moved points = closed-form wave + 
 
 cd "$WORK/robotFishCounterflowParallel"
 runDecomposed "$solver"
-# body.dat: speed (column 2) and force (6); overset donors are chosen per
+# body.dat: speed and F; overset donors are chosen per
 # processor in v1912: ~5e-4 at most
 compareWithSerial "$WORK/robotFishCounterflow/postProcessing/swimmerMotion/0/body.dat" \
-    postProcessing/swimmerMotion/0/body.dat speed=2:2e-3 force=6:2e-3
+    postProcessing/swimmerMotion/0/body.dat speed:2e-3 F:2e-3
 pass "2 ranks: body velocity and force match serial within 2e-3"

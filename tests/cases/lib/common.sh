@@ -46,7 +46,7 @@ runDecomposed() {
         || { tail -30 "log.$app.parallel" >&2; fail "$app on $n ranks (see $PWD/log.$app.parallel)"; }
 }
 
-# compareWithSerial SERIAL PARALLEL NAME=COLUMN:TOL ... : the decomposed run's
+# compareWithSerial SERIAL PARALLEL COLUMN:TOL ... : the decomposed run's
 # table (body.dat, ...) against the serial one's, row by row: for each
 # column, the largest difference relative to the serial column's largest
 # magnitude must stay below TOL (same shape, all finite)
