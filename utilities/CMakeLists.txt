@@ -1,3 +1,4 @@
 add_subdirectory(swimKinematicsPreview)
 add_subdirectory(swimEstimate)
 add_subdirectory(swimGeometry)
+add_subdirectory(swimMechanism)

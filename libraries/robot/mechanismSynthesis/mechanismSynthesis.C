@@ -143,18 +143,27 @@ Foam::scalar Foam::mechanismSynthesis::enclosedArea
         const List<vector2D> links = chain.joints(alpha(k, X));
         const scalar hEnd = min(fin.last().x(), links.last().x());
 
-        // Trapezoidal rule on a uniform grid
+        // Trapezoidal rule on a uniform grid; both polylines rise in h, so
+        // one forward sweep through each finds the pieces
         const scalar dh = hEnd/nEnclosed;
+        label iFin = 1;
+        label iLinks = 1;
+        auto heightOn = [](const List<vector2D>& P, label& i, const scalar h)
+        {
+            while (i < P.size() - 1 && P[i].x() < h)
+            {
+                ++i;
+            }
+            const scalar dx = P[i].x() - P[i - 1].x();
+            const scalar w = dx > 0 ? (h - P[i - 1].x())/dx : 1;
+            return (1 - w)*P[i - 1].y() + w*P[i].y();
+        };
         scalar sum = 0;
         for (label j = 0; j <= nEnclosed; ++j)
         {
             const scalar h = j*dh;
             const scalar gap =
-                std::abs
-                (
-                    finSection::heightAt(fin, h)
-                  - finSection::heightAt(links, h)
-                );
+                std::abs(heightOn(fin, iFin, h) - heightOn(links, iLinks, h));
             sum += (j == 0 || j == nEnclosed) ? 0.5*gap : gap;
         }
         S += sum*dh;

@@ -1,0 +1,2 @@
+swim_add_application(swimMechanism)
+target_link_libraries(swimMechanism PRIVATE swimRobot swimKinematics)
