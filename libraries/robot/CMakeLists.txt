@@ -1,4 +1,8 @@
 # The robot-design chain of seed 003: fin mechanisms, motor loads, control
 find_package(NLopt REQUIRED)
+find_package(SUNDIALS REQUIRED)
+find_package(Eigen3 REQUIRED)
 swim_add_library(swimRobot)
-target_link_libraries(swimRobot PUBLIC swimKinematics PRIVATE NLopt::nlopt)
+target_link_libraries(swimRobot
+    PUBLIC swimKinematics Eigen3::Eigen
+    PRIVATE NLopt::nlopt SUNDIALS::cvode)
