@@ -14,6 +14,13 @@
 #     accuracy of swimMechanism's 200-interval rule);
 #   - the four-bar's alpha follows X sin(psi) within 1 % of X, and the
 #     written four-bar table has the reported largest error;
+#   - swimMotorControl: the slowest closed-loop eigenvalue it prints equals
+#     numpy's for the 18x18 matrix of seed 003 Eq. 11 with the seed's gains
+#     and the dictionary's servo (assembled here); the across-fin phase
+#     errors of the forward gait (the fins' loads are equal, so the pairs
+#     see no load difference) decay at its real part (envelopes 3-4.5 s and
+#     6-7.5 s, within 15 %); the left-turn gait's steady right-fin errors
+#     are below 2 deg;
 #   - bad input is fatal and names the keyword.
 #------------------------------------------------------------------------------
 . "$(dirname "$0")/lib/common.sh"
@@ -31,6 +38,7 @@ rm -rf "$WORK/robot/cownoseRayRobot"
 mv "$WORK/cownoseRayRobot" "$WORK/robot/"
 cd "$WORK/robot/cownoseRayRobot"
 
+./Allclean
 ./Allrun > log.Allrun 2>&1 || { tail -30 log.Allrun >&2; fail "Allrun"; }
 [ -s mechanismShapes.png ] && [ -s fourBar.png ] || fail "figures missing"
 
@@ -90,6 +98,56 @@ if bad:
 PY
 pass "mechanism lengths, phase shifts, area errors and four-bar"
 
+"$SWIMFOAM_PYTHON" - <<'PY' || fail "see the messages above"
+import re, sys
+import numpy as np
+
+km, kf, kim, kif, tau = 0.98, 1.47, 2.23, 2.88, 0.05
+def K(a, b):
+    M = np.zeros((6, 6))
+    for f in (0, 3):
+        for i in range(3):
+            for j in range(3):
+                M[f + i, f + j] = -2*a - b if i == j else a
+    for i, j in [(0, 3), (1, 4), (2, 5)]:
+        M[i, j] = M[j, i] = -b
+    return M
+I = np.eye(6)
+A = np.zeros((18, 18))
+A[0:6, 6:12] = I
+A[6:12, 0:6] = K(km, kf)/tau
+A[6:12, 6:12] = -I/tau
+A[6:12, 12:18] = I/tau
+A[12:18, 0:6] = K(kim, kif)
+ev = np.linalg.eigvals(A)
+ev = ev[np.abs(ev) > 1e-6]
+slow = ev[np.argmax(ev.real)]
+
+log = open("log.swimMotorControl").read()
+bad = []
+m = re.search(r"Run forward.*?slowest closed-loop eigenvalue (\S+) [+-] (\S+) i", log, re.S)
+if not m or abs(float(m.group(1)) - slow.real) > 1e-4 or abs(float(m.group(2)) - abs(slow.imag)) > 1e-4:
+    bad.append(f"printed eigenvalue {m.groups() if m else None}, numpy {slow}")
+
+d = np.loadtxt("postProcessing/swimMotorControl/forward.dat")
+t = d[:, 0]
+pairs = np.abs(d[:, 17:20]).max(axis=1)
+env = lambda t0: pairs[(t >= t0) & (t < t0 + 1.5)].max()
+rate = np.log(env(6)/env(3))/3
+if abs(rate - slow.real) > 0.15*abs(slow.real):
+    bad.append(f"across-fin errors decay at {rate} 1/s, linearised {slow.real}")
+
+d = np.loadtxt("postProcessing/swimMotorControl/leftTurn.dat")
+late = d[:, 0] >= 18
+if np.abs(d[late, 13:15]).max() > 2:
+    bad.append(f"left turn: right-fin errors {np.abs(d[late, 13:15]).max()} deg > 2 deg")
+print(f"slowest eigenvalue {slow:.5f} 1/s; across-fin decay rate {rate:.4f} 1/s")
+if bad:
+    print("\n".join(bad))
+    sys.exit(1)
+PY
+pass "motor control eigenvalue and phase-error decay"
+
 expectFatal()   # pattern sed-expression
 {
     cp system/swimMechanismDict system/swimMechanismDict.good
@@ -106,3 +164,10 @@ expectFatal "Keyword 'groundLength'" 's/groundLength    0.04;/groundLength    -0
 expectFatal "Keyword 'fin'" 's/^fin             right;/fin             middle;/'
 expectFatal "Keyword 'samples'" 's/^samples         72;/samples         3;/'
 expectFatal "errorMeasure" 's/^errorMeasure    enclosedArea;/errorMeasure    volume;/'
+
+cp system/swimMotorControlDict system/swimMotorControlDict.good
+sed -i 's/kpFins          1.47;/kpFins          -1.47;/' system/swimMotorControlDict
+swimMotorControl > log.fatal 2>&1 && fail "swimMotorControl accepted kpFins -1.47"
+grep -q "Keyword 'kpFins'" log.fatal || { cat log.fatal >&2; fail "no 'kpFins' in the error"; }
+mv system/swimMotorControlDict.good system/swimMotorControlDict
+pass "bad input stops: Keyword 'kpFins'"

@@ -1,0 +1,2 @@
+swim_add_application(swimMotorControl)
+target_link_libraries(swimMotorControl PRIVATE swimRobot)

@@ -1,0 +1,276 @@
+/*---------------------------------------------------------------------------*\
+  swimFoam: bio-inspired swimmer simulation on OpenFOAM
+  Copyright (C) 2026 swimFoam developers
+  License: GPL-3.0-or-later (see LICENSE)
+
+Application
+    swimMotorControl
+
+Description
+    Simulates the six fin motors of a batoid robot under seed 003's PI
+    phase control (Eqs. 10-12, motorSynchronisation, SUNDIALS CVODE) for
+    every run of system/swimMotorControlDict (e.g. the forward and the
+    left-turn gait): start-up from random phases, an optional load
+    disturbance, the phase errors' decay.
+
+    Printed per run: the slowest non-zero eigenvalue of the unloaded closed
+    loop (its real part is the linearised decay rate of the phase errors),
+    the time after which all phase errors stay below 'tolerance' (from the
+    start and from the end of the disturbance), the largest error during
+    the disturbance and the steady phase shifts between the mechanisms
+    against the reference (means over the last beat).
+
+    Written to postProcessing/swimMotorControl/<run>.dat: time, the six
+    motor angles [deg], their speeds [rad/s] and the seven phase errors
+    [deg] (see motorSynchronisation). utilities/scripts/swimPlotMotorControl
+    plots them (seed 003 Fig. 22).
+
+Usage
+    \b swimMotorControl [-case dir]
+
+    system/swimMotorControlDict: the entries of motorSynchronisation, common
+    to all runs, plus
+    \verbatim
+    tolerance       1;          // phase error [deg] > 0 for the settling
+                                // times; default 1
+    runs
+    {
+        forward     { gait forward; }
+        leftTurn    { gait leftTurn; }
+    }
+    \endverbatim
+    Entries of a run's dictionary override the common ones for it.
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "motorSynchronisation.H"
+#include "mathematicalConstants.H"
+
+#include <Eigen/Eigenvalues>
+
+using namespace Foam;
+using constant::mathematical::pi;
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+typedef motorSynchronisation ms;
+
+scalar deg(const scalar rad)
+{
+    return rad*180/pi;
+}
+
+
+scalar largestError(const ms::sample& s)
+{
+    scalar e = 0;
+    for (const scalar x : s.error)
+    {
+        e = max(e, std::abs(x));
+    }
+    return e;
+}
+
+
+//- The first time from which on every error stays below tol, searching
+//  from t0; -1 if never
+scalar settlingTime
+(
+    const List<ms::sample>& history,
+    const scalar t0,
+    const scalar t1,
+    const scalar tol
+)
+{
+    scalar settled = -1;
+    for (const ms::sample& s : history)
+    {
+        if (s.time < t0 || s.time > t1)
+        {
+            continue;
+        }
+        if (largestError(s) >= tol)
+        {
+            settled = -1;
+        }
+        else if (settled < 0)
+        {
+            settled = s.time;
+        }
+    }
+    return settled;
+}
+
+}
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Six fin motors under seed 003's PI phase control (CVODE)"
+    );
+    argList::noParallel();
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    IOdictionary dict
+    (
+        IOobject
+        (
+            "swimMotorControlDict",
+            runTime.system(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+
+    const scalar tol = dict.getOrDefault<scalar>("tolerance", 1);
+    if (!(tol > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'tolerance' in " << dict.name() << " is " << tol
+            << ", it must be > 0 [deg]" << exit(FatalIOError);
+    }
+
+    const dictionary& runs = dict.subDict("runs");
+    if (runs.empty())
+    {
+        FatalIOErrorInFunction(runs)
+            << "No run in " << runs.name() << exit(FatalIOError);
+    }
+
+    const fileName outDir = runTime.path()/"postProcessing"/"swimMotorControl";
+    mkDir(outDir);
+
+    for (const entry& e : runs)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(runs)
+                << "Entry '" << e.keyword() << "' in " << runs.name()
+                << " is not a run dictionary" << exit(FatalIOError);
+        }
+        dictionary settings(dict);
+        settings.remove("runs");
+        settings.merge(e.dict());
+        settings.name() = e.dict().name();
+
+        const ms control(settings);
+        const List<ms::sample> history = control.solve();
+        const scalar endTime = history.last().time;
+        const scalar period = 2*pi/settings.get<scalar>("referenceSpeed");
+
+        // Linearised decay rate
+        Eigen::EigenSolver<Eigen::MatrixXd> eig(control.closedLoopMatrix());
+        std::complex<double> slowest(-GREAT, 0);
+        for (label i = 0; i < eig.eigenvalues().size(); ++i)
+        {
+            const std::complex<double> l = eig.eigenvalues()(i);
+            // the double zero eigenvalue (common angle and integral) is
+            // a Jordan block, split by about sqrt(machine epsilon)
+            if (std::abs(l) > 1e-6 && l.real() > slowest.real())
+            {
+                slowest = l;
+            }
+        }
+
+        scalar disturbanceEnd = 0;
+        scalar disturbancePeak = 0;
+        scalar disturbanceStart = endTime;
+        if (const dictionary* d = settings.findDict("disturbance"))
+        {
+            disturbanceStart = d->get<scalar>("start");
+            disturbanceEnd = disturbanceStart + d->get<scalar>("duration");
+            for (const ms::sample& s : history)
+            {
+                if (s.time >= disturbanceStart && s.time <= disturbanceEnd + 2)
+                {
+                    disturbancePeak = max(disturbancePeak, largestError(s));
+                }
+            }
+        }
+
+        const scalar tolRad = tol*pi/180;
+        const scalar startUp =
+            settlingTime(history, 0, disturbanceStart, tolRad);
+        const scalar afterDisturbance =
+            disturbanceEnd > 0
+          ? settlingTime(history, disturbanceEnd, endTime, tolRad)
+          : -1;
+
+        // Mean phase errors over the last beat
+        FixedList<scalar, ms::nErrors> mean(Zero);
+        label n = 0;
+        for (const ms::sample& s : history)
+        {
+            if (s.time >= endTime - period)
+            {
+                forAll(mean, j)
+                {
+                    mean[j] += s.error[j];
+                }
+                ++n;
+            }
+        }
+
+        Info<< nl << "Run " << e.keyword() << " ("
+            << ms::gaitNames[control.gaitType()] << " gait)" << nl
+            << "    slowest closed-loop eigenvalue " << slowest.real()
+            << (slowest.imag() < 0 ? " - " : " + ")
+            << std::abs(slowest.imag()) << " i [1/s]: time constant "
+            << -1/slowest.real() << " s" << nl
+            << "    all phase errors below " << tol << " deg from t = "
+            << startUp << " s (start-up from random phases)";
+        if (disturbanceEnd > 0)
+        {
+            Info<< nl << "    disturbance " << disturbanceStart << " - "
+                << disturbanceEnd << " s: largest error "
+                << deg(disturbancePeak) << " deg; below " << tol
+                << " deg again from t = " << afterDisturbance << " s";
+        }
+        Info<< nl << "    last beat, mean errors [deg]: in-fin";
+        forAll(mean, j)
+        {
+            if (j == 4)
+            {
+                Info<< "; across fins";
+            }
+            Info<< ' ' << deg(mean[j]/max(n, 1));
+        }
+        Info<< nl << "    (" << history.size() << " samples)" << endl;
+
+        OFstream os(outDir/(e.keyword() + ".dat"));
+        os.precision(10);
+        os  << "# " << ms::gaitNames[control.gaitType()] << " gait; time[s]"
+            << " psi0..psi5[deg] omega0..omega5[rad/s]"
+            << " errors[deg]: right fin (1-0, 2-1), left fin (4-3, 5-4),"
+            << " across fins (3 pair sums)\n";
+        for (const ms::sample& s : history)
+        {
+            os << s.time;
+            for (const scalar x : s.angle) os << ' ' << deg(x);
+            for (const scalar x : s.speed) os << ' ' << x;
+            for (const scalar x : s.error) os << ' ' << deg(x);
+            os << '\n';
+        }
+    }
+
+    Info<< nl << "Written " << outDir << nl << "End" << nl << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
