@@ -247,6 +247,27 @@ TEST_CASE("mechanismSynthesis recovers a known mechanism", "[robot]")
     CHECK(found.maxTipError < 1e-4);
     // Eq. 8: the lengths add up to the span
     CHECK(found.chain.totalLength() == Approx(1).epsilon(1e-14));
+
+    // Seed 003's Eq. 9 does not single out the lengths (equal areas under
+    // different shapes); its minimum, zero, is approached to 1e-4 of the
+    // sum of the areas (Nelder-Mead stalls on the kinks of |A - A~|)
+    const mechanismSynthesis eq9
+    (
+        target,
+        swimTest::dict
+        (
+            "links 3; errorMeasure areaDifference;"
+            "optimiser { globalEvaluations 5000; localEvaluations 5000; }"
+        )
+    );
+    const mechanismSynthesis::result areaFit = eq9.synthesise();
+    scalar sumAreas = 0;
+    for (const scalar A : target.areas())
+    {
+        sumAreas += std::abs(A);
+    }
+    CHECK(areaFit.areaDifference < 1e-4*sumAreas);
+    CHECK(areaFit.chain.totalLength() == Approx(1).epsilon(1e-14));
 }
 
 
@@ -264,6 +285,28 @@ TEST_CASE("fourBarSynthesis follows alpha = X sin(psi)", "[robot]")
     const fourBarSynthesis::result fb = synthesis.synthesise();
     REQUIRE(fb.linkage.fullTurn());
     CHECK(fb.linkage.ground() == 0.04);
+
+    // A crank of at least a quarter of the ground link: the bounds hold,
+    // and the error cannot drop below that of the wider search (with a
+    // long crank the fourfold coupler cannot be reached while the crank
+    // still turns, |c - l| <= d - r, and the rocker's strokes differ)
+    const fourBarSynthesis::result bounded =
+        fourBarSynthesis
+        (
+            X,
+            swimTest::dict
+            (
+                "groundLength 0.04; crankRange (0.25 0.9);"
+                "optimiser { globalEvaluations 5000; }"
+            )
+        ).synthesise();
+    CHECK(bounded.linkage.crank() >= 0.25*0.04);
+    CAPTURE(bounded.linkage.crank(), bounded.linkage.coupler(), bounded.linkage.rocker(), bounded.maxError);
+    CHECK(bounded.maxError >= fb.maxError);
+    CHECK_THROWS
+    (
+        fourBarSynthesis(X, swimTest::dict("groundLength 0.04; crankRange (0.5 0.2);"))
+    );
 
     // The swing is 2X to within the reported error, and the reported
     // error is the linkage's

@@ -12,6 +12,34 @@
 using Foam::constant::mathematical::pi;
 using Foam::constant::mathematical::twoPi;
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+Foam::Pair<Foam::scalar> readRange
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::Pair<Foam::scalar>& deflt,
+    const Foam::scalar upperLimit
+)
+{
+    using namespace Foam;
+    const Pair<scalar> r = dict.getOrDefault<Pair<scalar>>(key, deflt);
+    if (!(r.first() > 0 && r.first() < r.second() && r.second() <= upperLimit))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword '" << key << "' in " << dict.name() << " is " << r
+            << ": (min max) multiples of the ground link with 0 < min < max"
+            << " <= " << upperLimit << exit(FatalIOError);
+    }
+    return r;
+}
+
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 std::pair<Foam::scalar, Foam::scalar> Foam::fourBarSynthesis::errors
@@ -46,6 +74,12 @@ Foam::fourBarSynthesis::fourBarSynthesis
 :
     amplitude_(amplitude),
     groundLength_(dict.get<scalar>("groundLength")),
+    ranges_
+    ({
+        readRange(dict, "crankRange", {0.02, 0.95}, 0.99),
+        readRange(dict, "couplerRange", {0.1, 4}, 100),
+        readRange(dict, "rockerRange", {0.1, 4}, 100)
+    }),
     assembly_(dict.getOrDefault<label>("assembly", 1)),
     nSamples_(dict.getOrDefault<label>("samples", 360)),
     minimiser_(dict, globalLocalMinimiser::globalMethod::directL)
@@ -81,10 +115,11 @@ Foam::fourBarSynthesis::fourBarSynthesis
 
 Foam::fourBarSynthesis::result Foam::fourBarSynthesis::synthesise() const
 {
-    // Lengths as multiples of the ground link (a rocker of at least a
-    // tenth of it, a coupler of at most four times it), then psi0
-    const scalarList lower({0.02, 0.1, 0.1, -pi});
-    const scalarList upper({0.95, 4.0, 4.0, pi});
+    // Lengths as multiples of the ground link, then psi0
+    const scalarList lower
+        ({ranges_[0].first(), ranges_[1].first(), ranges_[2].first(), -pi});
+    const scalarList upper
+        ({ranges_[0].second(), ranges_[1].second(), ranges_[2].second(), pi});
 
     auto linkageOf = [this](const UList<scalar>& u)
     {

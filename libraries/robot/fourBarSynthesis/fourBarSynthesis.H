@@ -22,6 +22,11 @@ Description
 Usage
     \verbatim
     groundLength    0.04;   // motor axis to fin hinge [m] > 0
+    // Search ranges of the other links, in multiples of the ground link
+    // (defaults shown; each 0 < min < max, crank max < 1)
+    crankRange      (0.02 0.95);
+    couplerRange    (0.1 4);
+    rockerRange     (0.1 4);
     assembly        1;      // 1 or -1; default 1
     samples         360;    // crank angles, >= 36; default 360
     optimiser       { ... } // see globalLocalMinimiser
@@ -37,6 +42,8 @@ SourceFiles
 
 #include "fourBarLinkage.H"
 #include "globalLocalMinimiser.H"
+#include "Pair.H"
+#include "FixedList.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -75,6 +82,9 @@ private:
 
         scalar amplitude_;
         scalar groundLength_;
+
+        //- Search ranges of crank, coupler, rocker / ground
+        FixedList<Pair<scalar>, 3> ranges_;
         label assembly_;
         label nSamples_;
         globalLocalMinimiser minimiser_;
