@@ -28,6 +28,8 @@ setControl "adjustTimeStep no" "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "pr
 # over half a beat)
 foamDictionary constant/dynamicMeshDict \
     -entry swimmerMotionCoeffs/kinematics/ramp/duration -set 0.05 > /dev/null
+# swimFoam's stencil writes its donors at the write times (checked below)
+foamDictionary system/fvSchemes -entry oversetInterpolation/writeStencil -add true > /dev/null
 rm -rf "$WORK/cownoseRayParallel"
 cp -r . "$WORK/cownoseRayParallel"
 run "$solver"
@@ -95,6 +97,55 @@ assert err < 1e-9
 PY
 pass "body state finite; ray surface = closed-form fin deformation + surge displacement"
 
+# The overset cell types on the ray's default block (which floods v1912's
+# inverse-distance stencils): the holes are exactly the background cells
+# whose centres lie inside the moved ray surface (an independent ray-parity
+# test against rayEnd.obj), and every acceptor has donors
+run postProcess -func writeCellCentres -time "$end"
+"$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "overset cell types wrong on the ray's block"
+import sys, numpy as np, foamio, stencilio
+end = sys.argv[1]
+types = stencilio.read_scalar_field(f"{end}/cellTypes")
+zone = stencilio.read_scalar_field(f"{end}/zoneID").astype(int)
+C = foamio.read_vector_list(f"{end}/C")
+V, F = [], []
+for l in open("rayEnd.obj"):
+    if l.startswith("v "):
+        V.append([float(v) for v in l.split()[1:4]])
+    elif l.startswith("f "):
+        idx = [int(v.split("/")[0]) - 1 for v in l.split()[1:]]
+        F += [(idx[0], idx[k], idx[k + 1]) for k in range(1, len(idx) - 1)]
+V, F = np.array(V), np.array(F)
+a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+lo, hi = V.min(axis=0), V.max(axis=0)
+cand = np.flatnonzero((zone == 0) & np.all((C >= lo) & (C <= hi), axis=1))
+def crossings(p, d):
+    e1, e2 = b - a, c - a
+    pv = np.cross(d, e2)
+    det = np.einsum("ij,ij->i", e1, pv)
+    ok = np.abs(det) > 1e-300
+    tv = p - a
+    u = np.einsum("ij,ij->i", tv, pv)/np.where(ok, det, 1)
+    qv = np.cross(tv, e1)
+    v = (qv @ d)/np.where(ok, det, 1)
+    t = np.einsum("ij,ij->i", e2, qv)/np.where(ok, det, 1)
+    return np.sum(ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0))
+dirs = [np.array(d)/np.linalg.norm(d) for d in ((0.31, 0.52, 0.79), (-0.63, 0.27, 0.73), (0.45, -0.81, 0.38))]
+inside = np.zeros(len(C), bool)
+for i in cand:
+    inside[i] = sum(crossings(C[i], d) % 2 for d in dirs) >= 2
+holes = types == 2
+print(f"background cells in the ray's box {cand.size}, inside the ray {inside.sum()}, "
+      f"holes {holes.sum()} (in the block {(holes & (zone != 0)).sum()}), differing {(holes != inside).sum()}")
+assert np.array_equal(holes, inside)
+acc = np.flatnonzero(types == 1)
+st = stencilio.read_stencils(".", end)
+assert set(st) == set(acc.tolist()), (len(st), acc.size)
+assert all(len(d) > 0 for d in st.values())
+print(f"acceptors {acc.size}, each with donors ({min(len(d) for d in st.values())}-{max(len(d) for d in st.values())})")
+PY
+pass "ray's default block: holes exactly inside the ray, every acceptor with donors"
+
 cd "$WORK/cownoseRayParallel"
 runDecomposed "$solver"
 # body.dat: F, speed, position. v1912 overset picks
@@ -103,4 +154,11 @@ runDecomposed "$solver"
 # first steps carries the early difference)
 compareWithSerial "$WORK/cownoseRay/postProcessing/swimmerMotion/0/body.dat" \
     postProcessing/swimmerMotion/0/body.dat F:2e-3 speed:2e-3 position:5e-3
-pass "2 ranks: body history matches serial"
+"$SWIMFOAM_PYTHON" - "$WORK/cownoseRay" "$end" <<'PY' || fail "decomposed stencil differs from serial"
+import sys, stencilio
+nAcc, differ, dw = stencilio.compare(stencilio.read_stencils(sys.argv[1], sys.argv[2]),
+                                     stencilio.read_stencils(".", sys.argv[2]))
+print(f"2 ranks: {nAcc} acceptors, {len(differ)} with other donors, max weight difference {dw:.1e}")
+assert not differ and dw < 1e-12
+PY
+pass "2 ranks: body history matches serial, the same overset stencil"
