@@ -3,13 +3,15 @@
 # moved points equal the closed-form rigid heave/pitch of the zone, points
 # outside the zone stay, restart reproduces the uninterrupted run's points
 # exactly, a decomposed run gives the same points, an exaggerated amplitude
-# stops with the inverted-cell message, and bad input names its keyword.
+# stops with the inverted-cell message, and bad input names its keyword
+# (also body patches that are no walls of the moved zone).
 . "$(dirname "$0")/lib/common.sh"
 src="$SWIM_TOP/tests/cases/motionBox"
 
 freshCase "$src" motionBox
 run blockMesh
 run topoSet
+run createBaffles -overwrite
 run pimpleFoam
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "moved points differ from the closed form"
 import numpy as np, foamio
@@ -38,6 +40,7 @@ pass "restart reproduces the points bit for bit"
 freshCase "$src" motionBoxParallel
 run blockMesh
 run topoSet
+run createBaffles -overwrite
 cat > system/decomposeParDict <<'DICT'
 FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
 numberOfSubdomains 2;
@@ -60,6 +63,7 @@ pass "decomposed points equal serial"
 freshCase "$src" motionBoxInverted
 run blockMesh
 run topoSet
+run createBaffles -overwrite
 foamDictionary constant/dynamicMeshDict -entry swimmerMotionCoeffs/kinematics/heaveAmplitude -set 2 >/dev/null
 if pimpleFoam > log.pimpleFoam 2>&1; then fail "inverting motion was not stopped"; fi
 grep -q "would invert" log.pimpleFoam || fail "no inversion message"
@@ -75,12 +79,17 @@ expectError() {  # expectError ENTRY VALUE PATTERN
     freshCase "$src" motionBoxBad
     run blockMesh
     run topoSet
+    run createBaffles -overwrite
     foamDictionary constant/dynamicMeshDict -entry "$1" -set "$2" >/dev/null
     if pimpleFoam > log.pimpleFoam 2>&1; then fail "bad $1 accepted"; fi
     grep -q "$3" log.pimpleFoam || { tail -20 log.pimpleFoam; fail "message for bad $1 lacks '$3'"; }
 }
 expectError swimmerMotionCoeffs/cellZone noSuchZone "Valid cellZones"
 expectError swimmerMotionCoeffs/bodyPatches "(noSuchPatch)" "Keyword 'bodyPatches'"
+expectError swimmerMotionCoeffs/bodyPatches "()" "Keyword 'bodyPatches' .* is empty"
+# the box's outer walls are no walls of the moved zone, frontAndBack no wall
+expectError swimmerMotionCoeffs/bodyPatches "(plate walls)" "1(walls) are not wall patches"
+expectError swimmerMotionCoeffs/bodyPatches "(frontAndBack)" "frontAndBack (type empty)"
 expectError swimmerMotionCoeffs/kinematics/type noSuchModel "Valid swimmerKinematics types"
 expectError swimmerMotionCoeffs/kinematics/frequency -1 "Keyword 'frequency'"
 expectError swimmerMotionCoeffs/extent sometimes "Keyword .extent."

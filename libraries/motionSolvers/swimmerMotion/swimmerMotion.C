@@ -11,6 +11,7 @@
 #include "Time.H"
 #include "volFields.H"
 #include "twoDPointCorrector.H"
+#include "wallPolyPatch.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -61,7 +62,62 @@ Foam::labelList Foam::swimmerMotion::bodyPatches(const dictionary& dict) const
             ids.insert(patchi);
         }
     }
+    if (ids.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'bodyPatches' in dictionary " << dict.name()
+            << " is empty: the body's force would be zero. Give the wall"
+            << " patches of the swimmer; valid patches: " << patches.names()
+            << exit(FatalIOError);
+    }
     return ids.sortedToc();
+}
+
+
+void Foam::swimmerMotion::checkBodyPatches
+(
+    const dictionary& dict,
+    const labelList& cells
+) const
+{
+    // The force is that of the moved body: a patch that is no wall, or a
+    // wall outside the moved zone (the background's), would falsify it
+    bitSet inZone(mesh().nCells());
+    inZone.set(cells);
+
+    const polyBoundaryMesh& patches = mesh().boundaryMesh();
+    wordList bad;
+    for (const label patchi : bodyPatches_)
+    {
+        const polyPatch& pp = patches[patchi];
+        label nOutside = 0;
+        for (const label celli : pp.faceCells())
+        {
+            if (!inZone.test(celli))
+            {
+                ++nOutside;
+            }
+        }
+        const bool isWall = isA<wallPolyPatch>(pp);
+        if
+        (
+            !isWall
+         || returnReduce(nOutside, sumOp<label>()) > 0
+         || returnReduce(pp.size(), sumOp<label>()) == 0
+        )
+        {
+            bad.append(pp.name() + (isWall ? "" : " (type " + pp.type() + ")"));
+        }
+    }
+    if (bad.size())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'bodyPatches' in dictionary " << dict.name()
+            << ": " << bad << " are not wall patches (with faces) of the"
+            << " moved cellZone '" << dict.get<word>("cellZone") << "'."
+            << " Give only the swimmer's walls inside that zone"
+            << exit(FatalIOError);
+    }
 }
 
 
@@ -216,6 +272,7 @@ Foam::swimmerMotion::swimmerMotion
     syncTools::syncPointList(mesh, isMoved, orEqOp<bool>(), false);
     zonePoints_ = findIndices(isMoved, true);
     zonePoints0_ = pointField(points0_, zonePoints_);
+    checkBodyPatches(coeffDict(), cells);
 
     const twoDPointCorrector& twoD = twoDPointCorrector::New(mesh);
     if (twoD.required())

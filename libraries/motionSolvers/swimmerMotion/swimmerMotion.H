@@ -49,7 +49,8 @@ Usage
     swimmerMotionCoeffs
     {
         cellZone        movingZone;     // the overset block
-        bodyPatches     (foil);         // the swimmer's wall patches
+        bodyPatches     (foil);         // the swimmer's wall patches, all
+                                        // inside cellZone (not empty)
         extent          none;           // none | distance, see deformationExtent
         checkCells      true;           // inversion check (default true);
                                         // an overset block is also checked
@@ -158,6 +159,13 @@ class swimmerMotion
 
         //- Body patch indices (FatalIOError listing the patches)
         labelList bodyPatches(const dictionary& dict) const;
+
+        //- Refuse body patches that are not walls of the moved zone
+        void checkBodyPatches
+        (
+            const dictionary& dict,
+            const labelList& cells
+        ) const;
 
         //- Read the body state of a restart (an error if it is missing)
         void readBodyState();
