@@ -104,4 +104,17 @@ TEST_CASE("startupRamp: values and rates of the three shapes", "[ramp]")
         swimTest::model(base + "ramp { type linear; }");
     });
     CHECK(badType.find("cosine") != std::string::npos);
+
+    // A given ramp without its type, or as a bare word, is no ramp at all
+    // (an impulsive start): refused, naming the keyword
+    for (const std::string ramp : {"ramp cosine;", "ramp { duration 1; }"})
+    {
+        const std::string msg = swimTest::fatalMessage([&]
+        {
+            swimTest::model(base + ramp);
+        });
+        INFO(ramp);
+        CHECK(msg.find("Keyword 'ramp'") != std::string::npos);
+        CHECK(msg.find("type") != std::string::npos);
+    }
 }

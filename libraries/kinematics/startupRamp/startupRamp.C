@@ -28,10 +28,22 @@ Foam::startupRamp::startupRamp(const dictionary& kinematicsDict)
     rate_(0),
     duration_(0)
 {
-    const dictionary* dictPtr = kinematicsDict.findDict("ramp");
-    if (!dictPtr)
+    if (!kinematicsDict.found("ramp"))
     {
         return;
+    }
+
+    // A ramp that is given but unreadable must not turn into no ramp (an
+    // impulsive start): it needs to be a dictionary with a valid type
+    const dictionary* dictPtr = kinematicsDict.findDict("ramp");
+    if (!dictPtr || !dictPtr->found("type"))
+    {
+        FatalIOErrorInFunction(kinematicsDict)
+            << "Keyword 'ramp' in dictionary " << kinematicsDict.name()
+            << " needs to be a dictionary with a 'type' ("
+            << flatOutput(shapeNames.sortedToc()) << "), e.g."
+            << " ramp { type cosine; duration 1; }"
+            << exit(FatalIOError);
     }
     const dictionary& dict = *dictPtr;
 

@@ -18,7 +18,8 @@ Description
     during the ramp too; the rate dr/dt enters their analytic velocities.
 
 Usage
-    In the kinematics dictionary (optional, default none):
+    In the kinematics dictionary (optional, default none; a given ramp
+    needs its type):
     \verbatim
     ramp
     {
