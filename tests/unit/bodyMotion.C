@@ -216,4 +216,25 @@ TEST_CASE("bodyMotion: bad input names the keyword", "[bodyMotion][input]")
         .find("density") != std::string::npos);
     CHECK(swimTest::fatalMessage([]{ body("body { type prescribed; }"); })
         .find("speed") != std::string::npos);
+
+    // A speed that is not finite during the run, 1/t at the test time
+    // database's start t = 0, is refused, naming the entry
+    CHECK(swimTest::fatalMessage([]{ body("body { type prescribed; speed polynomial ((1 -1)); }"); })
+        .find("Keyword 'speed'") != std::string::npos);
+
+    // Two masses are ambiguous, none is missing
+    for
+    (
+        const std::string masses
+      : {"mass 2; volume 1; density 3;", "mass 2; volume 1;", "mass 2; density 3;", ""}
+    )
+    {
+        const std::string msg = swimTest::fatalMessage([&]
+        {
+            body("body { type surge; " + masses + coupling + " }");
+        });
+        INFO(masses);
+        CHECK(msg.find("'mass'") != std::string::npos);
+        CHECK((msg.find("'volume'") != std::string::npos || msg.find("'density'") != std::string::npos));
+    }
 }

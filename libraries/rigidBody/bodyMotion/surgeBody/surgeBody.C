@@ -25,7 +25,20 @@ namespace bodyMotions
 Foam::dictionary Foam::bodyMotions::surge::withMass(const dictionary& dict)
 {
     dictionary result(dict);
-    if (!dict.found("mass") && dict.found("volume"))
+
+    // Two masses would be ambiguous: one of mass or volume x density
+    const bool hasMass = kinematicsInput::exactlyOne
+    (
+        dict, "mass", "[kg]", "volume", "[m^3] (with 'density' [kg/m^3])"
+    );
+    if (hasMass && dict.found("density"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keywords 'mass' and 'density' in dictionary " << dict.name()
+            << ": give either 'mass' [kg] or 'volume' [m^3] with 'density'"
+            << " [kg/m^3], not both" << exit(FatalIOError);
+    }
+    if (!hasMass)
     {
         const scalar volume =
             kinematicsInput::read(dict, "volume", kinematicsInput::positive());

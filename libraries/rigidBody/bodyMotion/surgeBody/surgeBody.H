@@ -30,7 +30,8 @@ Usage
     body
     {
         type        surge;
-        mass        12;             // [kg] > 0, or volume and density:
+        mass        12;             // [kg] > 0, or instead (not both)
+                                    // volume and density:
         // volume   0.012;  density 1000;
         initialVelocity 0;          // [m/s], default 0; starts unaccelerated
         newmark     { beta 0.25; gamma 0.5; }
