@@ -11,6 +11,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include <catch2/catch.hpp>
+#include <cfenv>
 #include "testSupport.H"
 #include "travellingWave.H"
 #include "mathematicalConstants.H"
@@ -441,6 +442,40 @@ TEST_CASE("travellingWave: Carling anguilliform envelope", "[travellingWave]")
     // a(1) = 0.125: tail excursion 0.25 L; the head swings by 2 L a(0)
     CHECK(k->excursion("tail") == Approx(0.25*L).epsilon(1e-5));
     CHECK(k->excursion("head") == Approx(2*L*a0).epsilon(1e-5));
+}
+
+
+TEST_CASE("travellingWave: a singular envelope is refused at construction", "[travellingWave][input]")
+{
+    // a(x) = 0.02/x: infinite at the snout. With OpenFOAM's division trap
+    // on (as FOAM_SIGFPE sets it in a solver) the check must report, not
+    // crash, and leave the trap as it was
+    feenableexcept(FE_DIVBYZERO);
+    for (const std::string mapping : {"lateralShift", "inextensible"})
+    {
+        const std::string msg = swimTest::fatalMessage([&]
+        {
+            swimTest::model
+            (
+                "type travellingWave; length 0.3; wavelength 0.3; frequency 1;"
+                "envelope polynomial ((0.02 -1)); mapping " + mapping + ";"
+            );
+        });
+        INFO(mapping);
+        CHECK(msg.find("Keyword 'envelope'") != std::string::npos);
+        CHECK(msg.find("not finite at x = 0") != std::string::npos);
+    }
+    const std::string msgStrouhal = swimTest::fatalMessage([]
+    {
+        swimTest::model
+        (
+            "type travellingWave; length 0.3; wavelength 0.3; strouhal 0.3;"
+            "speed 1; envelope polynomial ((0.02 -1));"
+        );
+    });
+    CHECK(msgStrouhal.find("Keyword 'envelope'") != std::string::npos);
+    CHECK((fegetexcept() & FE_DIVBYZERO) != 0);
+    fedisableexcept(FE_DIVBYZERO);
 }
 
 

@@ -6,6 +6,8 @@
 
 #include "kinematicsInput.H"
 #include "mathematicalConstants.H"
+#include <cfenv>
+#include <cmath>
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
 
@@ -133,6 +135,56 @@ bool Foam::kinematicsInput::exactlyOne
             << " given" << exit(FatalIOError);
     }
     return hasFirst;
+}
+
+
+void Foam::kinematicsInput::checkFinite
+(
+    const Function1<scalar>& f,
+    const dictionary& dict,
+    const word& key,
+    const word& variable,
+    const scalar x0,
+    const scalar x1,
+    const label n
+)
+{
+    // Sample in non-stop mode: OpenFOAM traps division by zero (FOAM_SIGFPE)
+    // and a singular Function1 would crash here instead of being reported.
+    // The environment is restored also when the Function1 itself fails.
+    struct heldTraps
+    {
+        std::fenv_t env;
+        heldTraps() { std::feholdexcept(&env); }
+        ~heldTraps() { std::fesetenv(&env); }
+    };
+
+    scalar badX = 0;
+    scalar badValue = 0;
+    bool bad = false;
+    {
+        const heldTraps held;
+        for (label i = 0; i <= n && !bad; ++i)
+        {
+            const scalar x = (n > 0) ? x0 + (x1 - x0)*scalar(i)/n : x0;
+            const scalar value = f.value(x);
+            if (!std::isfinite(value))
+            {
+                bad = true;
+                badX = x;
+                badValue = value;
+            }
+        }
+    }
+
+    if (bad)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword '" << key << "' in dictionary " << dict.name()
+            << " is not finite at " << variable << " = " << badX << " (value "
+            << badValue << "); it must be finite for every " << variable
+            << " in [" << x0 << ", " << x1 << "]" << exit(FatalIOError);
+    }
 }
 
 

@@ -23,6 +23,7 @@ SourceFiles
 
 #include "dictionary.H"
 #include "Enum.H"
+#include "Function1.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -114,6 +115,21 @@ EnumType readEnumOrDefault
     }
     return names[name];
 }
+
+//- Refuse a user Function1 that is not finite somewhere on [x0, x1]: it
+//  is sampled at n + 1 equidistant points with floating-point traps held
+//  (a pole must not crash the run with SIGFPE); the FatalIOError names the
+//  entry, the variable ('x', 't', ...) and where the value is not finite
+void checkFinite
+(
+    const Function1<scalar>& f,
+    const dictionary& dict,
+    const word& key,
+    const word& variable,
+    const scalar x0,
+    const scalar x1,
+    const label n = 1000
+);
 
 //- Fatal error for a value outside its range
 void rangeError

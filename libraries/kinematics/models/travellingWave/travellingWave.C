@@ -116,8 +116,12 @@ Foam::scalar Foam::swimmerKinematicsModels::travellingWave::readFrequency
         kinematicsInput::read(dict, "speed", kinematicsInput::positive());
     const scalar L =
         kinematicsInput::read(dict, "length", kinematicsInput::positive());
-    const scalar A =
-        2*L*mag(Function1<scalar>::New("envelope", dict)->value(1));
+    const autoPtr<Function1<scalar>> envelope
+    (
+        Function1<scalar>::New("envelope", dict)
+    );
+    kinematicsInput::checkFinite(*envelope, dict, "envelope", "x", 0, 1);
+    const scalar A = 2*L*mag(envelope->value(1));
 
     if (!(A > 0))
     {
@@ -492,6 +496,9 @@ Foam::swimmerKinematicsModels::travellingWave::travellingWave
     headSlope_(0),
     k_(constant::mathematical::twoPi*length_/wavelength_)
 {
+    // Over the body, x in [0, 1], before anything evaluates the envelope
+    kinematicsInput::checkFinite(envelope_(), dict, "envelope", "x", 0, 1);
+
     if (dict.getOrDefault<bool>("headCorrection", false))
     {
         headSlope_ = envelopeSlope(0);

@@ -6,6 +6,8 @@
 
 #include "prescribedBody.H"
 #include "addToRunTimeSelectionTable.H"
+#include "kinematicsInput.H"
+#include "Time.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -25,13 +27,22 @@ Foam::bodyMotions::prescribed::prescribed
 (
     const dictionary& dict,
     const vector& direction,
-    const Time&
+    const Time& runTime
 )
 :
     bodyMotion(dict, direction),
     speed_(Function1<scalar>::New("speed", dict)),
     time_(0)
-{}
+{
+    // Over the run: from the start to the end time (stopAt other than
+    // endTime leaves the end open: the start only)
+    const scalar t0 = runTime.startTime().value();
+    const scalar t1 = runTime.endTime().value();
+    kinematicsInput::checkFinite
+    (
+        speed_(), dict, "speed", "t", t0, (t1 > t0 && t1 < 0.1*GREAT) ? t1 : t0
+    );
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
