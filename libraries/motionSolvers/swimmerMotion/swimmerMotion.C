@@ -243,6 +243,7 @@ Foam::swimmerMotion::swimmerMotion
             coeffDict(), "rhoInf", 1, kinematicsInput::positive()
         )
     ),
+    divergenceCheck_(coeffDict()),
     forces_(),
     lastTimeIndex_(-1),
     lastTime_(0),
@@ -383,6 +384,14 @@ void Foam::swimmerMotion::solve()
         forces_ ? forces_->total() : Zero,
         forces_ ? forces_->moment() : Zero,
         newStep
+    );
+    divergenceCheck_.check
+    (
+        *body_,
+        forces_ ? forces_->total() : Zero,
+        forces_ ? forces_->moment() : Zero,
+        time().value(),
+        typeName
     );
 
     points_ = placePoints(time().value());

@@ -55,6 +55,10 @@ Usage
         checkCells      true;           // inversion check (default true);
                                         // an overset block is also checked
                                         // to stay inside its background
+        maxAcceleration 1e3;            // [m/s^2], default 1e3: a larger
+                                        // or non-finite body acceleration,
+                                        // or a non-finite force, stops the
+                                        // run (bodyDivergenceCheck)
 
         rhoInf          1000;           // fluid density [kg/m^3]; required
                                         // for surge, else default 1
@@ -88,6 +92,7 @@ SourceFiles
 #include "cellInversionCheck.H"
 #include "oversetContainmentCheck.H"
 #include "bodyMotion.H"
+#include "bodyDivergenceCheck.H"
 #include "swimForces.H"
 #include "OFstream.H"
 
@@ -124,6 +129,9 @@ class swimmerMotion
 
         //- Fluid density for the forces
         scalar rhoInf_;
+
+        //- Stop a diverging coupling before the step is written
+        const bodyDivergenceCheck divergenceCheck_;
 
         //- Force integration, made at the first solve (the fields exist)
         mutable autoPtr<swimForces> forces_;
