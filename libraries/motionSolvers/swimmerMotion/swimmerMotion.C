@@ -12,6 +12,7 @@
 #include "volFields.H"
 #include "twoDPointCorrector.H"
 #include "wallPolyPatch.H"
+#include "restartTimeCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -254,6 +255,9 @@ Foam::swimmerMotion::swimmerMotion
     containmentCheck_(),
     points_(mesh.points())
 {
+    // Before the solver reads the fields (and this the body state)
+    restartTimeCheck::checkStart(time(), typeName);
+
     if (points0_.size() != mesh.nPoints())
     {
         FatalErrorInFunction

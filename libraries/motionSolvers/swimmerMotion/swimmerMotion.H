@@ -29,7 +29,8 @@ Description
     once per outer corrector under overSwimFoam (strong coupling). The body history is
     written to postProcessing/swimmerMotion/<startTime>/body.dat, the body
     state into every time directory (uniform/swimmerBodyState); a restart
-    from a time without that state is an error.
+    from a time without that state, or from a time directory left half
+    written (restartTimeCheck), is an error.
 
     Before the mesh is moved, every cell with a moved point is checked for
     inversion; a
