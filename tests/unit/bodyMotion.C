@@ -45,6 +45,10 @@ TEST_CASE("bodyMotion fixed: never moves, default without a body entry", "[bodyM
         CHECK(mag(b->displacement()) == 0);
     }
     CHECK(!b->hasState());
+    // Tethered (the base class answers for every body type)
+    CHECK(b->tethered());
+    CHECK_FALSE(body("body { type prescribed; speed constant 1; }")->tethered());
+    CHECK_FALSE(body("body { type surge; mass 1; " + coupling + " }")->tethered());
 }
 
 TEST_CASE("bodyMotion prescribed: follows its Function1", "[bodyMotion]")

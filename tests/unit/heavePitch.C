@@ -22,6 +22,8 @@ static const std::string foil =
 TEST_CASE("heavePitch: pitch axis follows the heave, body stays rigid", "[heavePitch]")
 {
     auto k = swimTest::model(foil);
+    // No travelling wave: the base class's answer
+    CHECK(k->waveSpeed() == 0);
     const pointField X({point(0.25, 0, 0), point(0, 0.03, 0), point(1, -0.01, 0)});
     const scalar t = 0.1;
     const pointField x(X + k->displacement(X, t));

@@ -124,6 +124,8 @@ TEST_CASE("ribbonFin: the wave travels at V = f lambda", "[ribbonFin]")
     const scalar V = asFin(*k).waveSpeed();
     CHECK(V == Approx(f*lambda).epsilon(1e-15));
     CHECK(asFin(*k).wavelength() == Approx(lambda).epsilon(1e-15));
+    // The same through the base class (what swimmingPerformance asks)
+    CHECK(k->waveSpeed() == V);
 
     // The angle at xi + V dt, t + dt equals the angle at xi, t
     const scalar t = 0.13, dt = 0.021;

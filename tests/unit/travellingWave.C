@@ -318,6 +318,8 @@ TEST_CASE("travellingWave: the pattern travels at c = f lambda", "[travellingWav
     const scalar c = asWave(*k).waveSpeed();
     CHECK(c == Approx(f*lambda).epsilon(1e-15));
     CHECK(asWave(*k).wavelength() == lambda);
+    // The same through the base class (what swimmingPerformance asks)
+    CHECK(k->waveSpeed() == c);
 
     const scalar t = 0.17, dt = 0.03;
     for (const scalar xi : {0.0, 0.1, 0.2})

@@ -7,9 +7,6 @@
 #include "swimmingPerformance.H"
 #include "swimmingMetrics.H"
 #include "kinematicsInput.H"
-#include "fixedBody.H"
-#include "travellingWave.H"
-#include "ribbonFin.H"
 #include "dimensionedScalar.H"
 #include "IOdictionary.H"
 #include "OStringStream.H"
@@ -266,18 +263,7 @@ Foam::scalar Foam::functionObjects::swimmingPerformance::readWaveSpeed
         );
     }
 
-    const swimmerKinematics& k = motion_.kinematics();
-    if (isA<swimmerKinematicsModels::travellingWave>(k))
-    {
-        return refCast<const swimmerKinematicsModels::travellingWave>(k)
-            .waveSpeed();
-    }
-    if (isA<swimmerKinematicsModels::ribbonFin>(k))
-    {
-        return refCast<const swimmerKinematicsModels::ribbonFin>(k)
-            .waveSpeed();
-    }
-    return 0;
+    return motion_.kinematics().waveSpeed();
 }
 
 
@@ -800,7 +786,7 @@ Foam::functionObjects::swimmingPerformance::swimmingPerformance
     direction_(motion_.body().direction()),
     lateral_(readLateral(dict)),
     rhoInf_(kinematicsInput::read(dict, "rhoInf", kinematicsInput::positive())),
-    tethered_(isA<bodyMotions::fixed>(motion_.body())),
+    tethered_(motion_.body().tethered()),
     monitorName_(dict.get<word>("monitorPoint")),
     monitorPoint0_(monitorReference(dict)),
     surface_(mesh_, motion_, dict, direction_, lateral_, rhoInf_),

@@ -176,6 +176,13 @@ public:
         //- Characteristic length (body length, fin chord) [m]
         virtual scalar length() const = 0;
 
+        //- Speed of the body's travelling wave [m/s]; 0 for kinematics
+        //  without one (a metric that needs it must then be given it)
+        virtual scalar waveSpeed() const
+        {
+            return 0;
+        }
+
         const List<namedPoint>& monitorPoints() const
         {
             return monitorPoints_;

@@ -145,7 +145,7 @@ public:
         }
 
         //- Wave speed V = f lambda [m/s]
-        scalar waveSpeed() const
+        virtual scalar waveSpeed() const
         {
             return frequency()*wavelength_;
         }

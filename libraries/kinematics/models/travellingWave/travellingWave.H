@@ -277,7 +277,7 @@ public:
         }
 
         //- Wave speed c = f lambda [m/s]
-        scalar waveSpeed() const
+        virtual scalar waveSpeed() const
         {
             return frequency()*wavelength_;
         }

@@ -171,6 +171,13 @@ public:
             return true;
         }
 
+        //- Is the body held in place (tethered: its swimming speed is that
+        //  of the free stream)
+        virtual bool tethered() const
+        {
+            return false;
+        }
+
         //- Does the body carry state that a restart needs
         virtual bool hasState() const
         {

@@ -67,6 +67,11 @@ public:
             return 0;
         }
 
+        virtual bool tethered() const
+        {
+            return true;
+        }
+
         virtual void update
         (
             const scalar,
