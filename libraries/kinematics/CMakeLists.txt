@@ -1,2 +1,3 @@
 swim_add_library(swimKinematics)
+target_link_libraries(swimKinematics PUBLIC swimCore)
 swim_use_foam(swimKinematics meshTools)

@@ -1,5 +1,5 @@
 swim_add_application(overSwimFoam)
-# swimMotionSolvers (and with it swimRigidBody, swimKinematics) is linked so
+# swimMotionSolvers (and with it swimRigidBody, swimKinematics, swimCore) is linked so
 # that cases need no libs/motionSolverLibs entries
 target_link_libraries(overSwimFoam PRIVATE swimMotionSolvers)
 swim_use_foam(overSwimFoam

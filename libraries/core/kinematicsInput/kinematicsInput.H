@@ -90,8 +90,9 @@ bool exactlyOne
 //- Required positive integer
 label readCount(const dictionary& dict, const word& key, const label minValue);
 
-//- Optional enumeration entry; an unknown name is a FatalIOError that
-//  names the keyword and lists the valid names
+//- Optional enumeration entry: Enum::getOrDefault, whose error for an
+//  unknown name does not say which keyword holds it; this one names the
+//  keyword and lists the valid names
 template<class EnumType>
 EnumType readEnumOrDefault
 (
@@ -101,19 +102,15 @@ EnumType readEnumOrDefault
     const EnumType deflt
 )
 {
-    if (!dict.found(key))
-    {
-        return deflt;
-    }
-    const word name(dict.get<word>(key));
-    if (!names.found(name))
+    const entry* eptr = dict.findEntry(key, keyType::LITERAL);
+    if (eptr && !names.found(eptr->get<word>()))
     {
         FatalIOErrorInFunction(dict)
             << "Keyword '" << key << "' in dictionary " << dict.name()
-            << " is '" << name << "'; valid: " << names.sortedToc()
-            << exit(FatalIOError);
+            << " is '" << eptr->get<word>() << "'; valid: "
+            << names.sortedToc() << exit(FatalIOError);
     }
-    return names[name];
+    return names.getOrDefault(key, dict, deflt);
 }
 
 //- Refuse a user Function1 that is not finite somewhere on [x0, x1]: it

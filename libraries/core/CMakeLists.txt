@@ -1,0 +1,2 @@
+# libswimCore: what every swimFoam library shares (bounded keyword reads)
+swim_add_library(swimCore)
