@@ -110,7 +110,7 @@ TEST_CASE("bodyMotion sixDoF: constrained to surge, matches the surge body", "[b
     INFO("sixDoF x = " << six->position() << ", surge x = " << surge->position());
     CHECK(six->position() == Approx(surge->position()).epsilon(1e-12));
     CHECK(six->speed() == Approx(surge->speed()).epsilon(1e-12));
-    const auto& motion = refCast<const bodyMotions::sixDoF>(six()).motion();
+    const auto& motion = refCast<const bodyMotions::sixDoFBody>(six()).motion();
     CHECK(mag(motion.centreOfRotation().y() - 0.1) < 1e-15);
     CHECK(mag(motion.orientation() - tensor::I) < 1e-15);
 }
@@ -123,7 +123,7 @@ TEST_CASE("bodyMotion sixDoF: moment about the origin becomes the torque about t
     const vector r(0.3, 0, 0);
     const vector F(0, 2, 0);
     b->update(0.01, 0.01, F, (c + r) ^ F, true);
-    const auto& motion = refCast<const bodyMotions::sixDoF>(b()).motion();
+    const auto& motion = refCast<const bodyMotions::sixDoFBody>(b()).motion();
     CHECK(mag(motion.state().tau() - (r ^ F)) < 1e-15);
 }
 

@@ -13,8 +13,8 @@ namespace Foam
 {
 namespace bodyMotions
 {
-    defineTypeNameAndDebug(fixed, 0);
-    addToRunTimeSelectionTable(bodyMotion, fixed, dictionary);
+    defineTypeNameAndDebug(fixedBody, 0);
+    addToRunTimeSelectionTable(bodyMotion, fixedBody, dictionary);
 }
 }
 

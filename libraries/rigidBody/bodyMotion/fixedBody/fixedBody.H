@@ -4,7 +4,7 @@
   License: GPL-3.0-or-later (see LICENSE)
 
 Class
-    Foam::bodyMotions::fixed
+    Foam::bodyMotions::fixedBody
 
 Description
     Tethered body: it does not move; the fluid forces are still computed and
@@ -20,8 +20,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef bodyMotions_fixed_H
-#define bodyMotions_fixed_H
+#ifndef bodyMotions_fixedBody_H
+#define bodyMotions_fixedBody_H
 
 #include "bodyMotion.H"
 
@@ -32,7 +32,7 @@ namespace Foam
 namespace bodyMotions
 {
 
-class fixed
+class fixedBody
 :
     public bodyMotion
 {
@@ -44,7 +44,7 @@ public:
 
     // Constructors
 
-        fixed(const dictionary& dict, const vector& direction, const Time&)
+        fixedBody(const dictionary& dict, const vector& direction, const Time&)
         :
             bodyMotion(dict, direction)
         {}

@@ -15,15 +15,15 @@ namespace Foam
 {
 namespace bodyMotions
 {
-    defineTypeNameAndDebug(prescribed, 0);
-    addToRunTimeSelectionTable(bodyMotion, prescribed, dictionary);
+    defineTypeNameAndDebug(prescribedBody, 0);
+    addToRunTimeSelectionTable(bodyMotion, prescribedBody, dictionary);
 }
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::bodyMotions::prescribed::prescribed
+Foam::bodyMotions::prescribedBody::prescribedBody
 (
     const dictionary& dict,
     const vector& direction,
@@ -47,27 +47,27 @@ Foam::bodyMotions::prescribed::prescribed
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::bodyMotions::prescribed::position() const
+Foam::scalar Foam::bodyMotions::prescribedBody::position() const
 {
     // v1912's table integration writes out of bounds over an empty interval
     return time_ > 0 ? speed_->integrate(0, time_) : 0;
 }
 
 
-Foam::scalar Foam::bodyMotions::prescribed::speed() const
+Foam::scalar Foam::bodyMotions::prescribedBody::speed() const
 {
     return speed_->value(time_);
 }
 
 
-Foam::scalar Foam::bodyMotions::prescribed::acceleration() const
+Foam::scalar Foam::bodyMotions::prescribedBody::acceleration() const
 {
     const scalar h = 1e-6;
     return (speed_->value(time_ + h) - speed_->value(time_ - h))/(2*h);
 }
 
 
-void Foam::bodyMotions::prescribed::update
+void Foam::bodyMotions::prescribedBody::update
 (
     const scalar t,
     const scalar,

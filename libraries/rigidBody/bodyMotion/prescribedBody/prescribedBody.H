@@ -4,7 +4,7 @@
   License: GPL-3.0-or-later (see LICENSE)
 
 Class
-    Foam::bodyMotions::prescribed
+    Foam::bodyMotions::prescribedBody
 
 Description
     Towed body: its speed along the swimming direction is a Function1 of
@@ -27,8 +27,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef bodyMotions_prescribed_H
-#define bodyMotions_prescribed_H
+#ifndef bodyMotions_prescribedBody_H
+#define bodyMotions_prescribedBody_H
 
 #include "bodyMotion.H"
 #include "Function1.H"
@@ -40,7 +40,7 @@ namespace Foam
 namespace bodyMotions
 {
 
-class prescribed
+class prescribedBody
 :
     public bodyMotion
 {
@@ -60,7 +60,7 @@ public:
 
     // Constructors
 
-        prescribed
+        prescribedBody
         (
             const dictionary& dict,
             const vector& direction,

@@ -17,15 +17,15 @@ namespace Foam
 {
 namespace bodyMotions
 {
-    defineTypeNameAndDebug(sixDoF, 0);
-    addToRunTimeSelectionTable(bodyMotion, sixDoF, dictionary);
+    defineTypeNameAndDebug(sixDoFBody, 0);
+    addToRunTimeSelectionTable(bodyMotion, sixDoFBody, dictionary);
 }
 }
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-const Foam::dictionary& Foam::bodyMotions::sixDoF::checked
+const Foam::dictionary& Foam::bodyMotions::sixDoFBody::checked
 (
     const dictionary& dict
 )
@@ -56,7 +56,7 @@ const Foam::dictionary& Foam::bodyMotions::sixDoF::checked
 }
 
 
-void Foam::bodyMotions::sixDoF::primeRelaxation() const
+void Foam::bodyMotions::sixDoFBody::primeRelaxation() const
 {
     // A separate body: a copy's solver would still move the original
     sixDoFRigidBodyMotion scratch(dict_, dict_, runTime_);
@@ -66,7 +66,7 @@ void Foam::bodyMotions::sixDoF::primeRelaxation() const
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::bodyMotions::sixDoF::sixDoF
+Foam::bodyMotions::sixDoFBody::sixDoFBody
 (
     const dictionary& dict,
     const vector& direction,
@@ -105,7 +105,7 @@ Foam::bodyMotions::sixDoF::sixDoF
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::bodyMotions::sixDoF::position() const
+Foam::scalar Foam::bodyMotions::sixDoFBody::position() const
 {
     return
         (motion_->centreOfMass() - motion_->initialCentreOfMass())
@@ -113,31 +113,31 @@ Foam::scalar Foam::bodyMotions::sixDoF::position() const
 }
 
 
-Foam::scalar Foam::bodyMotions::sixDoF::speed() const
+Foam::scalar Foam::bodyMotions::sixDoFBody::speed() const
 {
     return motion_->velocity(motion_->centreOfMass()) & direction();
 }
 
 
-Foam::scalar Foam::bodyMotions::sixDoF::acceleration() const
+Foam::scalar Foam::bodyMotions::sixDoFBody::acceleration() const
 {
     return motion_->state().a() & direction();
 }
 
 
-Foam::tensor Foam::bodyMotions::sixDoF::rotation() const
+Foam::tensor Foam::bodyMotions::sixDoFBody::rotation() const
 {
     return motion_->orientation() & initialOrientation_.T();
 }
 
 
-void Foam::bodyMotions::sixDoF::place(pointField& points) const
+void Foam::bodyMotions::sixDoFBody::place(pointField& points) const
 {
     points = motion_->transform(points);
 }
 
 
-void Foam::bodyMotions::sixDoF::update
+void Foam::bodyMotions::sixDoFBody::update
 (
     const scalar,
     const scalar dt,
@@ -169,7 +169,7 @@ void Foam::bodyMotions::sixDoF::update
 }
 
 
-void Foam::bodyMotions::sixDoF::writeState(Ostream& os) const
+void Foam::bodyMotions::sixDoFBody::writeState(Ostream& os) const
 {
     // max_digits10 digits make the text round trip of a double exact
     const int oldPrecision =
@@ -184,7 +184,7 @@ void Foam::bodyMotions::sixDoF::writeState(Ostream& os) const
 }
 
 
-void Foam::bodyMotions::sixDoF::readState(const dictionary& dict, const scalar t)
+void Foam::bodyMotions::sixDoFBody::readState(const dictionary& dict, const scalar t)
 {
     const scalar tState = dict.get<scalar>("time");
     if (mag(tState - t) > 1e-9*max(mag(t), 1))

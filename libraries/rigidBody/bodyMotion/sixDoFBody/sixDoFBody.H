@@ -4,7 +4,7 @@
   License: GPL-3.0-or-later (see LICENSE)
 
 Class
-    Foam::bodyMotions::sixDoF
+    Foam::bodyMotions::sixDoFBody
 
 Description
     The swimmer as a free rigid body in up to six degrees of freedom,
@@ -62,8 +62,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef bodyMotions_sixDoF_H
-#define bodyMotions_sixDoF_H
+#ifndef bodyMotions_sixDoFBody_H
+#define bodyMotions_sixDoFBody_H
 
 #include "bodyMotion.H"
 #include "sixDoFRigidBodyMotion.H"
@@ -75,7 +75,7 @@ namespace Foam
 namespace bodyMotions
 {
 
-class sixDoF
+class sixDoFBody
 :
     public bodyMotion
 {
@@ -125,7 +125,7 @@ public:
 
     // Constructors
 
-        sixDoF
+        sixDoFBody
         (
             const dictionary& dict,
             const vector& direction,

@@ -14,15 +14,15 @@ namespace Foam
 {
 namespace bodyMotions
 {
-    defineTypeNameAndDebug(surge, 0);
-    addToRunTimeSelectionTable(bodyMotion, surge, dictionary);
+    defineTypeNameAndDebug(surgeBody, 0);
+    addToRunTimeSelectionTable(bodyMotion, surgeBody, dictionary);
 }
 }
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::dictionary Foam::bodyMotions::surge::withMass(const dictionary& dict)
+Foam::dictionary Foam::bodyMotions::surgeBody::withMass(const dictionary& dict)
 {
     dictionary result(dict);
 
@@ -52,7 +52,7 @@ Foam::dictionary Foam::bodyMotions::surge::withMass(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::bodyMotions::surge::surge
+Foam::bodyMotions::surgeBody::surgeBody
 (
     const dictionary& dict,
     const vector& direction,
@@ -71,7 +71,7 @@ Foam::bodyMotions::surge::surge
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::bodyMotions::surge::update
+void Foam::bodyMotions::surgeBody::update
 (
     const scalar t,
     const scalar dt,
@@ -113,7 +113,7 @@ void Foam::bodyMotions::surge::update
 }
 
 
-void Foam::bodyMotions::surge::writeState(Ostream& os) const
+void Foam::bodyMotions::surgeBody::writeState(Ostream& os) const
 {
     trial_.write(os);
     os.writeEntry("relaxation", aitken_.relaxation());
@@ -122,7 +122,7 @@ void Foam::bodyMotions::surge::writeState(Ostream& os) const
 }
 
 
-void Foam::bodyMotions::surge::readState(const dictionary& dict, const scalar t)
+void Foam::bodyMotions::surgeBody::readState(const dictionary& dict, const scalar t)
 {
     trial_ = surgeState(dict);
     if (mag(trial_.time() - t) > 1e-9*max(mag(t), 1))

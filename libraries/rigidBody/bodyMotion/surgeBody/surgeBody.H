@@ -4,7 +4,7 @@
   License: GPL-3.0-or-later (see LICENSE)
 
 Class
-    Foam::bodyMotions::surge
+    Foam::bodyMotions::surgeBody
 
 Description
     Body free in surge only (every other degree of freedom restrained):
@@ -50,8 +50,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef bodyMotions_surge_H
-#define bodyMotions_surge_H
+#ifndef bodyMotions_surgeBody_H
+#define bodyMotions_surgeBody_H
 
 #include "bodyMotion.H"
 #include "newmarkSurge.H"
@@ -64,7 +64,7 @@ namespace Foam
 namespace bodyMotions
 {
 
-class surge
+class surgeBody
 :
     public bodyMotion
 {
@@ -101,7 +101,7 @@ public:
 
     // Constructors
 
-        surge
+        surgeBody
         (
             const dictionary& dict,
             const vector& direction,

@@ -4,7 +4,7 @@
   License: GPL-3.0-or-later (see LICENSE)
 
 Class
-    Foam::swimGeometryShapes::cownoseRay
+    Foam::swimGeometryShapes::cownoseRayShape
 
 Description
     Cownose-ray body: a disc of two triangular pectoral fins with rounded,
@@ -56,12 +56,12 @@ Usage
     \endverbatim
 
 SourceFiles
-    cownoseRay.C
+    cownoseRayShape.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef swimGeometryShapes_cownoseRay_H
-#define swimGeometryShapes_cownoseRay_H
+#ifndef swimGeometryShapes_cownoseRayShape_H
+#define swimGeometryShapes_cownoseRayShape_H
 
 #include "swimGeometryShape.H"
 
@@ -72,7 +72,7 @@ namespace Foam
 namespace swimGeometryShapes
 {
 
-class cownoseRay
+class cownoseRayShape
 :
     public swimGeometryShape
 {
@@ -99,13 +99,14 @@ protected:
 
 public:
 
-    //- Runtime type information
+    //- Runtime type information (the shape's type; the class is named
+    //  apart from the cownoseRay kinematics so that headers stay unique)
     TypeName("cownoseRay");
 
 
     // Constructors
 
-        cownoseRay(const word& name, const dictionary& dict);
+        cownoseRayShape(const word& name, const dictionary& dict);
 
 
     // Member Functions

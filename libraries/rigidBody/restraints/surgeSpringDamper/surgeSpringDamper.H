@@ -4,7 +4,7 @@
   License: GPL-3.0-or-later (see LICENSE)
 
 Class
-    Foam::surgeRestraintModels::linearSpringDamper
+    Foam::surgeRestraintModels::surgeSpringDamper
 
 Description
     Linear spring and dashpot holding the body, e.g. the load cell of a
@@ -28,12 +28,12 @@ Usage
     \endverbatim
 
 SourceFiles
-    linearSpringDamper.C
+    surgeSpringDamper.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef surgeRestraintModels_linearSpringDamper_H
-#define surgeRestraintModels_linearSpringDamper_H
+#ifndef surgeRestraintModels_surgeSpringDamper_H
+#define surgeRestraintModels_surgeSpringDamper_H
 
 #include "surgeRestraint.H"
 
@@ -44,7 +44,7 @@ namespace Foam
 namespace surgeRestraintModels
 {
 
-class linearSpringDamper
+class surgeSpringDamper
 :
     public surgeRestraint
 {
@@ -62,13 +62,15 @@ class linearSpringDamper
 
 public:
 
-    //- Runtime type information
+    //- Runtime type information (the restraint's type; the class is
+    //  named apart from OpenFOAM's sixDoF restraint linearSpringDamper so
+    //  that header names stay unique)
     TypeName("linearSpringDamper");
 
 
     // Constructors
 
-        linearSpringDamper(const word& name, const dictionary& dict);
+        surgeSpringDamper(const word& name, const dictionary& dict);
 
 
     // Member Functions

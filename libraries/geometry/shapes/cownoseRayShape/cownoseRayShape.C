@@ -4,7 +4,7 @@
   License: GPL-3.0-or-later (see LICENSE)
 \*---------------------------------------------------------------------------*/
 
-#include "cownoseRay.H"
+#include "cownoseRayShape.H"
 #include "nacaSection.H"
 #include "surfaceBuilder.H"
 #include "geometryInput.H"
@@ -17,8 +17,8 @@ namespace Foam
 {
 namespace swimGeometryShapes
 {
-    defineTypeNameAndDebug(cownoseRay, 0);
-    addToRunTimeSelectionTable(swimGeometryShape, cownoseRay, dictionary);
+    defineTypeNameAndDebug(cownoseRayShape, 0);
+    addToRunTimeSelectionTable(swimGeometryShape, cownoseRayShape, dictionary);
 }
 }
 
@@ -37,7 +37,7 @@ namespace
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::swimGeometryShapes::cownoseRay::cownoseRay
+Foam::swimGeometryShapes::cownoseRayShape::cownoseRayShape
 (
     const word& name,
     const dictionary& dict
@@ -127,7 +127,7 @@ Foam::swimGeometryShapes::cownoseRay::cownoseRay
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::vector2D Foam::swimGeometryShapes::cownoseRay::edges
+Foam::vector2D Foam::swimGeometryShapes::cownoseRayShape::edges
 (
     const scalar y
 ) const
@@ -163,7 +163,7 @@ Foam::vector2D Foam::swimGeometryShapes::cownoseRay::edges
 }
 
 
-Foam::scalar Foam::swimGeometryShapes::cownoseRay::thickness
+Foam::scalar Foam::swimGeometryShapes::cownoseRayShape::thickness
 (
     const scalar y
 ) const
@@ -185,7 +185,7 @@ Foam::scalar Foam::swimGeometryShapes::cownoseRay::thickness
 
 // * * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * //
 
-Foam::triSurface Foam::swimGeometryShapes::cownoseRay::build() const
+Foam::triSurface Foam::swimGeometryShapes::cownoseRayShape::build() const
 {
     const scalar s = 0.5*discWidth_;
 
@@ -215,7 +215,7 @@ Foam::triSurface Foam::swimGeometryShapes::cownoseRay::build() const
 }
 
 
-void Foam::swimGeometryShapes::cownoseRay::writeNotes
+void Foam::swimGeometryShapes::cownoseRayShape::writeNotes
 (
     Ostream& os,
     const word& indent

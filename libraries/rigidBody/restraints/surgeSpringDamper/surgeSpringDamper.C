@@ -4,7 +4,7 @@
   License: GPL-3.0-or-later (see LICENSE)
 \*---------------------------------------------------------------------------*/
 
-#include "linearSpringDamper.H"
+#include "surgeSpringDamper.H"
 #include "kinematicsInput.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -14,15 +14,15 @@ namespace Foam
 {
 namespace surgeRestraintModels
 {
-    defineTypeNameAndDebug(linearSpringDamper, 0);
-    addToRunTimeSelectionTable(surgeRestraint, linearSpringDamper, dictionary);
+    defineTypeNameAndDebug(surgeSpringDamper, 0);
+    addToRunTimeSelectionTable(surgeRestraint, surgeSpringDamper, dictionary);
 }
 }
 
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::surgeRestraintModels::linearSpringDamper::linearSpringDamper
+Foam::surgeRestraintModels::surgeSpringDamper::surgeSpringDamper
 (
     const word& name,
     const dictionary& dict
@@ -59,7 +59,7 @@ Foam::surgeRestraintModels::linearSpringDamper::linearSpringDamper
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::surgeRestraintModels::linearSpringDamper::force
+Foam::scalar Foam::surgeRestraintModels::surgeSpringDamper::force
 (
     const scalar x,
     const scalar v
@@ -69,7 +69,7 @@ Foam::scalar Foam::surgeRestraintModels::linearSpringDamper::force
 }
 
 
-Foam::scalar Foam::surgeRestraintModels::linearSpringDamper::dForceDx
+Foam::scalar Foam::surgeRestraintModels::surgeSpringDamper::dForceDx
 (
     const scalar x,
     const scalar v
@@ -79,7 +79,7 @@ Foam::scalar Foam::surgeRestraintModels::linearSpringDamper::dForceDx
 }
 
 
-Foam::scalar Foam::surgeRestraintModels::linearSpringDamper::dForceDv
+Foam::scalar Foam::surgeRestraintModels::surgeSpringDamper::dForceDv
 (
     const scalar x,
     const scalar v
