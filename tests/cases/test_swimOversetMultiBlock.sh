@@ -83,24 +83,12 @@ X = foamio.read_vector_list("0.02/polyMesh/points")
 faces = stencilio.read_faces("constant/polyMesh/faces")
 owner = stencilio.read_label_list("constant/polyMesh/owner")
 start, n = stencilio.patch_range("constant/polyMesh/boundary", "foil")
-zmin = X[:, 2].min()
 expected = np.zeros(len(C), bool)
 for body in (1, 2):
-    edges = []
-    for i in range(start, start + n):
-        if zone[owner[i]] != body:
-            continue
-        back = [p for p in faces[i] if abs(X[p, 2] - zmin) < 1e-9]
-        assert len(back) == 2
-        edges.append(back)
-    e = np.array(edges)
-    a, b = X[e[:, 0], :2], X[e[:, 1], :2]
-    x, y = C[:, 0:1], C[:, 1:2]
-    cond = (a[:, 1] > y) != (b[:, 1] > y)
-    xc = a[:, 0] + (y - a[:, 1])*(b[:, 0] - a[:, 0])/np.where(cond, b[:, 1] - a[:, 1], 1)
-    inside = (np.sum(cond & (xc > x), axis=1) % 2 == 1) & (zone != body)
+    ids = [i for i in range(start, start + n) if zone[owner[i]] == body]
+    inside = stencilio.inside_outline(C, X, faces, ids) & (zone != body)
     expected |= inside
-    print(f"foil of zone {body}: {len(edges)} wall faces, cells of other zones inside: "
+    print(f"foil of zone {body}: {len(ids)} wall faces, cells of other zones inside: "
           + ", ".join(f"zone {z} {np.sum(inside & (zone == z))}" for z in range(3)))
 holes = types == 2
 print(f"holes {holes.sum()} (per zone {[int(np.sum(holes & (zone == z))) for z in range(3)]}), "
@@ -110,24 +98,5 @@ assert np.array_equal(holes, expected)
 PY
 pass "holes = the cells inside another zone's foil, in all three zones"
 
-for layout in "2 (2 1 1)" "3 (1 3 1)"; do
-    n=${layout%% *}; dirs=${layout#* }
-    rm -rf "$WORK/swimOversetMulti.np$n" && cp -r "$base" "$WORK/swimOversetMulti.np$n"
-    ( cd "$WORK/swimOversetMulti.np$n"
-      foamDictionary system/decomposeParDict -entry numberOfSubdomains -set "$n" > /dev/null
-      foamDictionary system/decomposeParDict -entry coeffs/n -set "$dirs" > /dev/null
-      run decomposePar
-      mpirun -np "$n" moveDynamicMesh -parallel > log.moveDynamicMesh 2>&1 \
-          || { tail -30 log.moveDynamicMesh; fail "moveDynamicMesh on $n ranks"; } )
-done
-"$SWIMFOAM_PYTHON" - "$WORK" <<'PY' || fail "decomposed stencils differ from serial"
-import sys, stencilio
-work = sys.argv[1]
-serial = stencilio.read_stencils(".", "0.02")
-for n in (2, 3):
-    par = stencilio.read_stencils(f"{work}/swimOversetMulti.np{n}", "0.02")
-    nAcc, differ, dw = stencilio.compare(serial, par)
-    print(f"{n} ranks: {nAcc} acceptors, {len(differ)} with other donors, max weight difference {dw:.1e}")
-    assert not differ and dw < 1e-12
-PY
+stencilDecompositions moveDynamicMesh "$base" 0.02
 pass "three zones on 1, 2 and 3 ranks: same donors, weights to 1e-12"

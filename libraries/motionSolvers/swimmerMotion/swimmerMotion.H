@@ -29,7 +29,8 @@ Description
     once per outer corrector under overSwimFoam (strong coupling). The body history is
     written to postProcessing/swimmerMotion/<startTime>/body.dat, the body
     state into every time directory (uniform/swimmerBodyState); a restart
-    from a time without that state is an error.
+    from a time without that state, or from a time directory left half
+    written (restartTimeCheck), is an error.
 
     Before the mesh is moved, every cell with a moved point is checked for
     inversion; a
@@ -49,11 +50,16 @@ Usage
     swimmerMotionCoeffs
     {
         cellZone        movingZone;     // the overset block
-        bodyPatches     (foil);         // the swimmer's wall patches
+        bodyPatches     (foil);         // the swimmer's wall patches, all
+                                        // inside cellZone (not empty)
         extent          none;           // none | distance, see deformationExtent
         checkCells      true;           // inversion check (default true);
                                         // an overset block is also checked
                                         // to stay inside its background
+        maxAcceleration 1e3;            // [m/s^2], default 1e3: a larger
+                                        // or non-finite body acceleration,
+                                        // or a non-finite force, stops the
+                                        // run (bodyDivergenceCheck)
 
         rhoInf          1000;           // fluid density [kg/m^3]; required
                                         // for surge, else default 1
@@ -95,6 +101,7 @@ SourceFiles
 #include "cellInversionCheck.H"
 #include "oversetContainmentCheck.H"
 #include "bodyMotion.H"
+#include "bodyDivergenceCheck.H"
 #include "swimForces.H"
 #include "OFstream.H"
 
@@ -132,6 +139,9 @@ class swimmerMotion
         //- Fluid density for the forces
         scalar rhoInf_;
 
+        //- Stop a diverging coupling before the step is written
+        const bodyDivergenceCheck divergenceCheck_;
+
         //- Force integration, made at the first solve (the fields exist)
         mutable autoPtr<swimForces> forces_;
 
@@ -166,6 +176,13 @@ class swimmerMotion
 
         //- Body patch indices (FatalIOError listing the patches)
         labelList bodyPatches(const dictionary& dict) const;
+
+        //- Refuse body patches that are not walls of the moved zone
+        void checkBodyPatches
+        (
+            const dictionary& dict,
+            const labelList& cells
+        ) const;
 
         //- Read the body state of a restart (an error if it is missing)
         void readBodyState();

@@ -14,18 +14,31 @@ namespace Foam
 {
 namespace bodyMotions
 {
-    defineTypeNameAndDebug(surge, 0);
-    addToRunTimeSelectionTable(bodyMotion, surge, dictionary);
+    defineTypeNameAndDebug(surgeBody, 0);
+    addToRunTimeSelectionTable(bodyMotion, surgeBody, dictionary);
 }
 }
 
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::dictionary Foam::bodyMotions::surge::withMass(const dictionary& dict)
+Foam::dictionary Foam::bodyMotions::surgeBody::withMass(const dictionary& dict)
 {
     dictionary result(dict);
-    if (!dict.found("mass") && dict.found("volume"))
+
+    // Two masses would be ambiguous: one of mass or volume x density
+    const bool hasMass = kinematicsInput::exactlyOne
+    (
+        dict, "mass", "[kg]", "volume", "[m^3] (with 'density' [kg/m^3])"
+    );
+    if (hasMass && dict.found("density"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keywords 'mass' and 'density' in dictionary " << dict.name()
+            << ": give either 'mass' [kg] or 'volume' [m^3] with 'density'"
+            << " [kg/m^3], not both" << exit(FatalIOError);
+    }
+    if (!hasMass)
     {
         const scalar volume =
             kinematicsInput::read(dict, "volume", kinematicsInput::positive());
@@ -39,7 +52,7 @@ Foam::dictionary Foam::bodyMotions::surge::withMass(const dictionary& dict)
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::bodyMotions::surge::surge
+Foam::bodyMotions::surgeBody::surgeBody
 (
     const dictionary& dict,
     const vector& direction,
@@ -58,7 +71,7 @@ Foam::bodyMotions::surge::surge
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::bodyMotions::surge::update
+void Foam::bodyMotions::surgeBody::update
 (
     const scalar t,
     const scalar dt,
@@ -100,7 +113,7 @@ void Foam::bodyMotions::surge::update
 }
 
 
-void Foam::bodyMotions::surge::writeState(Ostream& os) const
+void Foam::bodyMotions::surgeBody::writeState(Ostream& os) const
 {
     trial_.write(os);
     os.writeEntry("relaxation", aitken_.relaxation());
@@ -109,7 +122,7 @@ void Foam::bodyMotions::surge::writeState(Ostream& os) const
 }
 
 
-void Foam::bodyMotions::surge::readState(const dictionary& dict, const scalar t)
+void Foam::bodyMotions::surgeBody::readState(const dictionary& dict, const scalar t)
 {
     trial_ = surgeState(dict);
     if (mag(trial_.time() - t) > 1e-9*max(mag(t), 1))
