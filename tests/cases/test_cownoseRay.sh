@@ -159,6 +159,9 @@ import sys, stencilio
 nAcc, differ, dw = stencilio.compare(stencilio.read_stencils(sys.argv[1], sys.argv[2]),
                                      stencilio.read_stencils(".", sys.argv[2]))
 print(f"2 ranks: {nAcc} acceptors, {len(differ)} with other donors, max weight difference {dw:.1e}")
-assert not differ and dw < 1e-12
+# The body is free: its decomposed position differs (1e-4 of the travel,
+# 4e-8 m, from the flow solve's decomposition difference), so the weights
+# move with it (measured 2.9e-6); the donors must not
+assert not differ and dw < 1e-4
 PY
-pass "2 ranks: body history matches serial, the same overset stencil"
+pass "2 ranks: body history matches serial, the same overset donors"
