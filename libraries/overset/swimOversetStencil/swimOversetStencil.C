@@ -69,6 +69,14 @@ namespace
 }
 
 
+const Foam::Enum<Foam::swimOversetStencil::holeCellsType>
+Foam::swimOversetStencil::holeCellsTypeNames
+({
+    { holeCellsType::centre, "centre" },
+    { holeCellsType::overlap, "overlap" },
+});
+
+
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 void Foam::swimOversetStencil::readZones()
@@ -302,6 +310,8 @@ void Foam::swimOversetStencil::cutHoles
 {
     const labelList& zoneID = this->zoneID();
     const pointField& C = mesh_.cellCentres();
+    const pointField& points = mesh_.points();
+    const bool overlap = holeCells_ == holeCellsType::overlap;
 
     cellTypes_.setSize(mesh_.nCells());
     cellTypes_ = CALCULATED;
@@ -312,16 +322,44 @@ void Foam::swimOversetStencil::cutHoles
             continue;
         }
         const closedSurfaceInside& surf = surfaces[bodyZone];
+
+        // A cell that overlaps the body has its centre within one cell
+        // length of the body's box
+        boundBox near(surf.bounds());
+        if (overlap)
+        {
+            near.inflate(0.5);
+        }
         forAll(C, celli)
         {
-            if
-            (
-                zoneID[celli] != bodyZone
-             && surf.bounds().contains(C[celli])
-             && surf.inside(C[celli])
-            )
+            if (zoneID[celli] == bodyZone || !near.contains(C[celli]))
+            {
+                continue;
+            }
+            if (surf.bounds().contains(C[celli]) && surf.inside(C[celli]))
             {
                 cellTypes_[celli] = HOLE;
+                continue;
+            }
+            if (!overlap)
+            {
+                continue;
+            }
+            const scalar h = cellLength(celli);
+            boundBox cellNear(surf.bounds());
+            cellNear.min() -= vector::uniform(h);
+            cellNear.max() += vector::uniform(h);
+            if (!cellNear.contains(C[celli]))
+            {
+                continue;
+            }
+            for (const label pointi : mesh_.cellPoints()[celli])
+            {
+                if (surf.inside(points[pointi]))
+                {
+                    cellTypes_[celli] = HOLE;
+                    break;
+                }
             }
         }
     }
@@ -1117,6 +1155,13 @@ Foam::swimOversetStencil::swimOversetStencil
     holeCuttingPatchNames_
     (
         dict.getOrDefault<wordRes>("holeCuttingPatches", wordRes())
+    ),
+    holeCells_
+    (
+        holeCellsTypeNames.getOrDefault
+        (
+            "holeCells", dict, holeCellsType::overlap
+        )
     ),
     stopOnOrphans_(dict.getOrDefault<bool>("stopOnOrphans", true)),
     tracking_(dict.getOrDefault<bool>("tracking", true)),
