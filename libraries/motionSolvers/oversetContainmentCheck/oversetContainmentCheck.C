@@ -15,13 +15,14 @@ Foam::oversetContainmentCheck::oversetContainmentCheck
 (
     const polyMesh& mesh,
     const labelUList& movedPoints,
-    const boundBox& background
+    const labelUList& otherPoints
 )
 :
     mesh_(mesh),
     movedPoints_(movedPoints),
+    otherPoints_(otherPoints),
     isMasterPoint_(syncTools::getMasterPoints(mesh)),
-    background_(background)
+    background_(mesh.points(), otherPoints, true)
 {}
 
 
@@ -54,19 +55,13 @@ Foam::oversetContainmentCheck::New
 
     bool shared = false;
     bool haveOther = false;
-    boundBox background;
     forAll(inMoved, pointi)
     {
         shared = shared || (inMoved[pointi] && inOther[pointi]);
-        if (inOther[pointi])
-        {
-            haveOther = true;
-            background.add(mesh.points()[pointi]);
-        }
+        haveOther = haveOther || inOther[pointi];
     }
     reduce(shared, orOp<bool>());
     reduce(haveOther, orOp<bool>());
-    background.reduce();
 
     if (shared || !haveOther)
     {
@@ -74,7 +69,7 @@ Foam::oversetContainmentCheck::New
     }
     return autoPtr<oversetContainmentCheck>::New
     (
-        mesh, findIndices(inMoved, true), background
+        mesh, findIndices(inMoved, true), findIndices(inOther, true)
     );
 }
 
@@ -87,9 +82,10 @@ void Foam::oversetContainmentCheck::check
     const word& context
 ) const
 {
-    // A point on the background's boundary is inside (2D overset meshes
-    // share their empty planes); the tolerance is round-off of the span
-    boundBox inside(background_);
+    // The background where it is now; a point on its boundary is inside (2D
+    // overset meshes share their empty planes), the tolerance is round-off
+    // of the span
+    boundBox inside(points, otherPoints_, true);
     inside.inflate(1e-9);
 
     label nMoved = 0;
@@ -117,7 +113,7 @@ void Foam::oversetContainmentCheck::check
         << context << ": at time " << mesh_.time().timeName()
         << " the moving overset block would leave the background mesh: "
         << nOutside << " of " << nMoved << " moved points lie outside the background's bounding box "
-        << background_ << ", in the box " << outside << "." << nl
+        << inside << ", in the box " << outside << "." << nl
         << "    The run stops here, before the mesh is moved; every time"
         << " written so far is intact." << nl
         << "    Extend the background mesh in the direction of travel, or"

@@ -16,7 +16,8 @@ Description
     garbage forces). The check applies when the moved cells form a mesh
     component of their own (they share no point with the other cells, as
     an overset block merged into its background does); it then compares
-    every moved point with the bounding box of the other cells' points and
+    every moved point with the bounding box of the other cells' points
+    where they are now (a background that follows the body moves too) and
     stops with a FatalError giving the time, the number of points outside
     and where they are, consistently on every processor.
 
@@ -46,10 +47,14 @@ class oversetContainmentCheck
         //- The moved points (mesh point labels)
         labelList movedPoints_;
 
+        //- The other cells' points: the background
+        labelList otherPoints_;
+
         //- Points counted on this processor (each point once globally)
         bitSet isMasterPoint_;
 
-        //- Bounding box of the other cells' points, over all processors
+        //- Bounding box of the other cells' points at construction, over
+        //- all processors
         boundBox background_;
 
 
@@ -58,12 +63,13 @@ public:
     // Constructors
 
         //- Construct for the given moved points, which must not be used
-        //- by any cell outside the moved component (see applies())
+        //- by any cell outside the moved component (see New), and the
+        //- points of the other cells
         oversetContainmentCheck
         (
             const polyMesh& mesh,
             const labelUList& movedPoints,
-            const boundBox& background
+            const labelUList& otherPoints
         );
 
 
@@ -81,14 +87,14 @@ public:
 
     // Member Functions
 
-        //- The background's bounding box
+        //- The background's bounding box at construction
         const boundBox& background() const
         {
             return background_;
         }
 
         //- FatalError if the given mesh points put a moved point outside
-        //- the background's bounding box
+        //- the bounding box of the background's given points
         void check(const pointField& points, const word& context) const;
 };
 

@@ -195,6 +195,7 @@ Foam::swimmerMotion::swimmerMotion
     planeNormal_(Zero),
     inversionCheck_(),
     containmentCheck_(),
+    follower_(),
     points_(mesh.points())
 {
     if (points0_.size() != mesh.nPoints())
@@ -221,6 +222,17 @@ Foam::swimmerMotion::swimmerMotion
     if (twoD.required())
     {
         planeNormal_ = twoD.planeNormal();
+    }
+
+    follower_ = followingBackground::New
+    (
+        coeffDict(), mesh, points0_, zonePoints_, body_->direction(),
+        planeNormal_
+    );
+    if (follower_)
+    {
+        Info<< typeName << ": the background follows the body (projector "
+            << follower_->projector() << ")" << endl;
     }
 
     const deformationExtent extent(coeffDict());
@@ -287,6 +299,10 @@ Foam::tmp<Foam::pointField> Foam::swimmerMotion::placePoints(const scalar t) con
         const vector dx = x[i] - X[i];
         points[zonePoints_[i]] = X[i] + dx - (dx & planeNormal_)*planeNormal_;
     }
+    if (follower_)
+    {
+        follower_->place(body_->translation(), points);
+    }
     return tpoints;
 }
 
@@ -343,6 +359,11 @@ void Foam::swimmerMotion::solve()
         Info<< typeName << ": body x = " << body_->position()
             << " U = " << body_->speed() << " a = " << body_->acceleration()
             << " F = " << fluidForce();
+        if (follower_)
+        {
+            Info<< " background shift "
+                << follower_->shift(body_->translation());
+        }
         if (!newStep)
         {
             Info<< " coupling iteration " << body_->couplingIterations()

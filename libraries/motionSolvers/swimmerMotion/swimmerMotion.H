@@ -36,6 +36,11 @@ Description
     motion that would invert cells stops the run with the time, the number
     of bad cells and their location.
 
+    With 'follow true' the background of an overset mesh translates with
+    the body (followingBackground), so the block stays where it is relative
+    to the background however far the body swims; the containment check
+    then compares the block with the background where it is now.
+
     Works with dynamicOversetFvMesh (stock overPimpleDyMFoam) and with
     dynamicMotionSolverFvMesh (pimpleFoam).
 
@@ -54,6 +59,9 @@ Usage
         checkCells      true;           // inversion check (default true);
                                         // an overset block is also checked
                                         // to stay inside its background
+        follow          true;           // optional, default false: the
+                                        // background translates with the
+                                        // body, see followingBackground
 
         rhoInf          1000;           // fluid density [kg/m^3]; required
                                         // for surge, else default 1
@@ -86,6 +94,7 @@ SourceFiles
 #include "deformationExtent.H"
 #include "cellInversionCheck.H"
 #include "oversetContainmentCheck.H"
+#include "followingBackground.H"
 #include "bodyMotion.H"
 #include "swimForces.H"
 #include "OFstream.H"
@@ -146,6 +155,9 @@ class swimmerMotion
         //- Check that an overset block stays inside its background (empty
         //- when the moved cells are not a separate mesh component)
         autoPtr<oversetContainmentCheck> containmentCheck_;
+
+        //- The background translating with the body (empty: still)
+        autoPtr<followingBackground> follower_;
 
         //- Points at the last solve
         pointField points_;

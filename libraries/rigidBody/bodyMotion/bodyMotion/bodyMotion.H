@@ -127,6 +127,14 @@ public:
             return position()*direction_;
         }
 
+        //- Translation of the body from its initial placement, in all
+        //  directions (the centre of mass for a free body); what a
+        //  background that follows the body moves by
+        virtual vector translation() const
+        {
+            return displacement();
+        }
+
         //- Rotation of the body from its initial orientation
         virtual tensor rotation() const
         {

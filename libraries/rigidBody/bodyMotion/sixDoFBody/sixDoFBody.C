@@ -125,6 +125,12 @@ Foam::scalar Foam::bodyMotions::sixDoF::acceleration() const
 }
 
 
+Foam::vector Foam::bodyMotions::sixDoF::translation() const
+{
+    return motion_->centreOfMass() - motion_->initialCentreOfMass();
+}
+
+
 Foam::tensor Foam::bodyMotions::sixDoF::rotation() const
 {
     return motion_->orientation() & initialOrientation_.T();

@@ -147,6 +147,9 @@ public:
 
         virtual scalar acceleration() const;
 
+        //- Translation of the centre of mass
+        virtual vector translation() const;
+
         virtual tensor rotation() const;
 
         virtual void place(pointField& points) const;
