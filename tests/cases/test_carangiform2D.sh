@@ -2,8 +2,9 @@
 # The self-propelled tutorial (overset, swimmerMotion with a surge body) for a
 # few fixed time steps with a short start-up ramp: the body state stays
 # finite and the body swims head first (-x) once the wave runs, its C-grid
-# carried rigidly by the body's displacement; 2 ranks give the same body
-# velocity; a restart reproduces the uninterrupted run's body state.
+# and the background that follows it ('follow true') carried rigidly by the
+# body's displacement from the written body state; 2 ranks give the same
+# body velocity; a restart reproduces the uninterrupted run's body state.
 . "$(dirname "$0")/lib/common.sh"
 tutorial="$SWIM_TOP/tutorials/selfPropelled/carangiform2D"
 steps=24
@@ -47,7 +48,8 @@ late = t >= 0.05
 print(f"{len(t)} rows; t = {t[-1]:g}: position {x[-1]:.3e} m, speed {u[-1]:.3e} m/s, "
       f"min speed after the ramp {u[late].min():.3e} m/s")
 assert (u[late] > 0).all() and x[-1] > 0
-# the C-grid moves rigidly by the body's displacement, in -x
+# the C-grid and the background that follows it move rigidly by the body's
+# displacement, in -x: every point
 X = foamio.read_vector_list("constant/polyMesh/points")
 P = foamio.read_vector_list(f"{end}/polyMesh/points")
 moved = np.abs(P - X).max(axis=1) > 0
@@ -57,9 +59,10 @@ state = dict(l.split()[:2] for l in open(f"{end}/uniform/swimmerBodyState")
 pos = float(state["position"].rstrip(";"))
 print(f"{moved.sum()} moved points, x displacement {dx.min():.3e} to {dx.max():.3e}, "
       f"body position {pos:.3e}")
+assert moved.all(), f"{(~moved).sum()} points stayed: the background does not follow"
 assert np.abs(dx + pos).max() < 1e-12*max(1, pos) + 1e-15
 PY
-pass "body state finite; body swims head first (-x), C-grid carried rigidly"
+pass "body state finite; body swims head first (-x), C-grid and background carried rigidly"
 
 stateOf() { foamDictionary "$1/uniform/swimmerBodyState" -entry "$2" -value; }
 cp "$end/uniform/swimmerBodyState" "$WORK/carangiform2D.state"
@@ -76,11 +79,18 @@ def state(path):
     return entries
 a, b = state(sys.argv[1] + "/uniform/swimmerBodyState"), state(sys.argv[2])
 assert a.keys() == b.keys() and len(a) == 4, (a, b)
-d = max(abs(a[k] - b[k])/max(abs(b[k]), 1e-300) for k in a)
-print(f"restart vs straight: {a}, max relative difference {d:.1e}")
-# measured: position 2e-14, velocity 2e-13, acceleration 5e-11 (the flow
-# restarts exact up to round-off, which the explicit coupling carries on)
-assert d <= 1e-10
+d = {k: abs(a[k] - b[k])/max(abs(b[k]), 1e-300) for k in a}
+print(f"restart vs straight: {a}, relative differences "
+      + ", ".join(f"{k} {v:.1e}" for k, v in d.items()))
+# measured: position 1e-13, velocity 7e-14, acceleration 1.4e-10 (without
+# following the background: 2e-14, 2e-13, 5e-11). The flow restarts exact up
+# to round-off, which the explicit coupling carries on, and for one
+# thing: v1912 does not write the old-time mesh flux, which the backward
+# scheme's mesh flux uses in the first step after the restart; with the
+# whole mesh translating (follow), that reaches every face
+assert d["time"] <= 1e-15
+assert d["position"] <= 1e-12 and d["velocity"] <= 1e-12
+assert d["acceleration"] <= 1e-9
 PY
 pass "restart from $half reproduces the body state at $end"
 

@@ -5,7 +5,8 @@
 # swims towards and its velocity opposes the swimming direction; the body
 # state and forces stay finite and the first force is the counterflow's drag;
 # the C-grid's points are the closed-form body wave plus the body's
-# displacement to round-off; 2 ranks give the serial body history within
+# displacement to round-off, the background's (which follows the body) the
+# displacement alone; 2 ranks give the serial body history within
 # the overset tolerance.
 . "$(dirname "$0")/lib/common.sh"
 tutorial="$SWIM_TOP/tutorials/selfPropelled/robotFishCounterflow"
@@ -66,7 +67,7 @@ PY
 pass "moved mesh OK; counterflow: inlet ahead of the fish, inflow 0.05 m/s against the swimming direction"
 
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "body state or moved points wrong"
-import math, sys
+import math, re, sys
 import numpy as np, foamio
 end = sys.argv[1]
 rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
@@ -89,7 +90,13 @@ for line in open(f"{end}/uniform/swimmerBodyState"):
 pos = float(state["position"])
 X = foamio.read_vector_list("constant/polyMesh/points")
 P = foamio.read_vector_list(f"{end}/polyMesh/points")
-moved = np.abs(P - X).max(axis=1) > 0
+# mergeMeshes keeps the background's points first, then the C-grid's
+nBackground = int(re.search(r"nPoints: (\d+)", open("log.blockMesh").read()).group(1))
+background = np.arange(len(X)) < nBackground
+errBackground = np.abs(P[background] - X[background] - [-pos, 0, 0]).max()
+print(f"{nBackground} background points follow the body to {errBackground:.2e} m")
+assert errBackground < 1e-12
+moved = ~background
 xi = np.clip(X[moved, 0]/L, 0, 1)
 r = 1 - 1/(1 + a_rate*time)
 h = r*L*(0.02 - 0.08*xi + 0.16*xi**2)*np.sin(2*math.pi*L/lam*xi - 2*math.pi*f*time)
@@ -101,7 +108,7 @@ print(f"{moved.sum()} moved points at t = {time:g} (r = {r:.4f}), body position 
       f"{pos:.3e} m: max deviation from the closed form {err:.2e} m")
 assert moved.sum() > 1000 and err < 1e-12
 PY
-pass "body state finite, first force is drag; moved points = closed-form wave + surge"
+pass "body state finite, first force is drag; C-grid = closed-form wave + surge, background = surge"
 
 cd "$WORK/robotFishCounterflowParallel"
 run decomposePar

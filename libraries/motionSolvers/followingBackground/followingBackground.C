@@ -51,6 +51,15 @@ Foam::followingBackground::followingBackground
     isBlock.flip();
     points_ = isBlock.sortedToc();
     points0_ = pointField(points0, points_);
+
+    if (returnReduce(points_.size(), sumOp<label>()) == 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'follow' in dictionary " << dict.name() << ": the"
+            << " moved cellZone is the whole mesh, which translates with the"
+            << " body already; there is no background to follow it. Use"
+            << " 'follow false' for this mesh." << exit(FatalIOError);
+    }
 }
 
 

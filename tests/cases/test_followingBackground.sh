@@ -1,0 +1,151 @@
+#!/usr/bin/env bash
+# swimmerMotion's 'follow' on the carangiform2D tutorial in a background only
+# 4.5 body lengths long (x in [-1.5, 3], the tutorial's width y in [-2, 2]),
+# the motion alone (moveDynamicMesh, no flow) with the body towed at 1 m/s in
+# -x (prescribed: its displacement is exactly -t x), dt = 0.04, 2 s:
+#   - without following the C-grid's front (x = xmin0 - t) passes the
+#     background's front x = -1.5 at the first step with xmin0 - t < -1.5
+#     (the check's tolerance 1e-9 of the span): the run stops there with the
+#     containment message;
+#   - following, it runs to t = 2 with no message; at every written time the
+#     background points are X0 + (-t, 0, 0) and the C-grid's points are
+#     those of the run without following, to round-off;
+#   - on 2 ranks (decomposed across the C-grid and the background) the
+#     points are those of the serial run.
+# The flow with a free body, following (restart, 2 ranks), is in
+# test_carangiform2D.sh; the 12-period comparison with the long fixed
+# background is a measurement in the tutorial's README.
+. "$(dirname "$0")/lib/common.sh"
+tutorial="$SWIM_TOP/tutorials/selfPropelled/carangiform2D"
+
+# prepareCase NAME FOLLOW : the short background, the towed body, written
+# every 5 steps (0.2 s)
+prepareCase() {
+    local follow=$2
+    freshCase "$tutorial" "$1"
+    "$SWIMFOAM_PYTHON" - "$follow" <<'PY'
+import re, sys
+def setEntries(path, entries):
+    s = open(path).read()
+    for key, value in entries.items():
+        s, n = re.subn(r"(?m)(^|\s)(%s\s+)[^;]+;" % re.escape(key),
+                       r"\g<1>\g<2>%s;" % value, s, count=1)
+        assert n == 1, (path, key)
+    open(path, "w").write(s)
+# 1 body length ahead of the snout, 1.2 behind the strip: cells growing by
+# 1.2 from the strip's 0.035 as in the tutorial
+setEntries("system/blockMeshDict", {"x0": -1.5, "x3": 3, "nxAhead": 10,
+           "nxBehind": 11, "gradeAhead": 0.168, "gradeBehind": 6.81})
+setEntries("system/fvSchemes", {"searchBoxDivisions": "((130 60 1) (100 35 1))"})
+p = "constant/dynamicMeshDict"
+s = open(p).read()
+start = s.index("    body\n")
+depth, i = 0, s.index("{", start)
+while True:
+    depth += {"{": 1, "}": -1}.get(s[i], 0)
+    i += 1
+    if depth == 0:
+        break
+body = """    body
+    {
+        type        prescribed;
+        speed       constant 1;
+        direction   (-1 0 0);
+    }"""
+s = s[:start] + body + s[i:]
+s, n = re.subn(r"(?m)^(    follow\s+)\w+;", r"\g<1>%s;" % sys.argv[1], s)
+assert n == 1
+open(p, "w").write(s)
+PY
+    ./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
+    # moveDynamicMesh links neither the overset mesh nor swimFoam's solver
+    foamDictionary system/controlDict -entry libs \
+        -add '("liboverset.so" "libswimMotionSolvers.so")' > /dev/null
+    for e in "adjustTimeStep no" "deltaT 0.04" "endTime 2" "writeControl timeStep" \
+             "writeInterval 5" "writePrecision 17" "writeFormat binary"; do
+        set -- $e
+        foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
+    done
+    foamDictionary system/controlDict -entry functions -remove > /dev/null
+    [ "$(foamDictionary constant/dynamicMeshDict -entry swimmerMotionCoeffs/follow -value)" = "$follow" ] \
+        || fail "could not set follow $follow"
+}
+
+prepareCase followShortStill false
+if moveDynamicMesh > log.moveDynamicMesh 2>&1; then
+    fail "the C-grid left the short background unnoticed"
+fi
+grep -q "would leave the background mesh" log.moveDynamicMesh \
+    || { tail -20 log.moveDynamicMesh; fail "no containment message"; }
+tStop=$(sed -n 's/.*: at time \([0-9.e-]*\) the moving overset block would leave.*/\1/p' log.moveDynamicMesh | head -1)
+"$SWIMFOAM_PYTHON" - "$tStop" <<'PY' || fail "the containment stop is not where the geometry puts it"
+import sys, numpy as np, foamio
+X = foamio.read_vector_list("constant/polyMesh/points")
+# the C-grid: the points moved at the first written time
+block = np.abs(foamio.read_vector_list("0.2/polyMesh/points") - X).max(axis=1) > 0
+xmin0 = X[block, 0].min()
+# the wave moves its points laterally only: its front is at xmin0 - t
+n = next(k for k in range(1, 1000)
+         if xmin0 - k*0.04 < -1.5 - 1e-9*np.linalg.norm([4.5, 4, 0.1]))
+print(f"C-grid front at rest x = {xmin0:.6f}: expected stop at t = {n*0.04:g}, "
+      f"logged {sys.argv[1]}")
+assert abs(float(sys.argv[1]) - n*0.04) < 1e-9
+PY
+pass "still background: stopped at t = $tStop with the containment message"
+
+prepareCase followShort true
+run moveDynamicMesh
+! grep -q "would leave the background mesh" log.moveDynamicMesh || fail "containment fired while following"
+[ -d 2 ] || fail "the followed run did not reach t = 2"
+"$SWIMFOAM_PYTHON" - "$WORK/followShortStill" <<'PY' || fail "followed points wrong"
+import os, sys, numpy as np, foamio
+still = sys.argv[1]
+X = foamio.read_vector_list("constant/polyMesh/points")
+# the C-grid: the points the still background's run moved at t = 0.2
+block = np.abs(foamio.read_vector_list(f"{still}/0.2/polyMesh/points") - X).max(axis=1) > 0
+times = sorted((d for d in os.listdir(".") if d.replace(".", "").isdigit() and d != "0"),
+               key=float)
+worstBackground = worstBlock = 0
+nCompared = 0
+for d in times:
+    t = float(d)
+    P = foamio.read_vector_list(f"{d}/polyMesh/points")
+    dP = P - X - np.array([-t, 0, 0])
+    worstBackground = max(worstBackground, np.abs(dP[~block]).max())
+    if os.path.isdir(f"{still}/{d}"):
+        S = foamio.read_vector_list(f"{still}/{d}/polyMesh/points")
+        assert (S[~block] == X[~block]).all(), f"t = {d}: the still background moved"
+        worstBlock = max(worstBlock, np.abs(P[block] - S[block]).max())
+        nCompared += 1
+print(f"{len(times)} times to t = {times[-1]}: {(~block).sum()} background points at "
+      f"X0 + (-t, 0, 0) to {worstBackground:.1e} m; {block.sum()} C-grid points as "
+      f"without following at {nCompared} times to {worstBlock:.1e} m")
+assert float(times[-1]) == 2 and nCompared >= 3
+assert worstBackground < 1e-12 and worstBlock < 1e-12
+PY
+pass "following: no stop to t = 2, background at X0 - t x, C-grid as in the still background"
+
+prepareCase followShortParallel true
+cat > system/decomposeParDict <<'DICT'
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains 2;
+method          simple;
+coeffs          { n (2 1 1); }   // splits at x = 0.75: the C-grid and the background on both ranks
+DICT
+run decomposePar
+mpirun -np 2 moveDynamicMesh -parallel > log.moveDynamicMesh 2>&1 \
+    || { tail -20 log.moveDynamicMesh; fail "2 ranks: moveDynamicMesh"; }
+run reconstructPar
+"$SWIMFOAM_PYTHON" - "$WORK/followShort" <<'PY' || fail "2 ranks differ from serial"
+import os, sys, numpy as np, foamio
+worst, n = 0, 0
+for d in ("0.2", "1", "2"):
+    a = foamio.read_vector_list(f"{d}/polyMesh/points")
+    b = foamio.read_vector_list(f"{sys.argv[1]}/{d}/polyMesh/points")
+    assert a.shape == b.shape
+    worst = max(worst, np.abs(a - b).max())
+    n += 1
+print(f"2 ranks vs serial at {n} times: points differ by {worst:.1e} m")
+assert worst < 1e-12
+PY
+pass "2 ranks: the followed points are the serial ones"
