@@ -32,10 +32,11 @@ def setEntries(path, entries):
                        r"\g<1>\g<2>%s;" % value, s, count=1)
         assert n == 1, (path, key)
     open(path, "w").write(s)
-# 1 body length ahead of the snout, 1.2 behind the strip: cells growing by
-# 1.2 from the strip's 0.035 as in the tutorial
-setEntries("system/blockMeshDict", {"x0": -1.5, "x3": 3, "nxAhead": 10,
-           "nxBehind": 11, "gradeAhead": 0.168, "gradeBehind": 6.81})
+# 1 body length ahead of the snout, the strip to 0.8 behind the trailing
+# edge, 1.2 more behind it: cells growing by 1.2 from the strip's 0.035 as
+# in the tutorial
+setEntries("system/blockMeshDict", {"x0": -1.5, "x2": 1.8, "x3": 3, "nxAhead": 10,
+           "nxStrip": 66, "nxBehind": 11, "gradeAhead": 0.168, "gradeBehind": 6.81})
 setEntries("system/fvSchemes", {"searchBoxDivisions": "((130 60 1) (100 35 1))"})
 p = "constant/dynamicMeshDict"
 s = open(p).read()
