@@ -150,3 +150,23 @@ print(f"2 ranks vs serial at {n} times: points differ by {worst:.1e} m")
 assert worst < 1e-12
 PY
 pass "2 ranks: the followed points are the serial ones"
+
+# Bad input: following needs an overset block with a background, and
+# followDirections in the mesh's plane (tests/cases/motionBox: a zone inside
+# one connected mesh, pimpleFoam)
+box="$SWIM_TOP/tests/cases/motionBox"
+expectError() {  # expectError NAME ZONEBOX ENTRY VALUE PATTERN
+    freshCase "$box" "$1"
+    run blockMesh
+    sed -i "s/box (0.3 0.3 -1) (0.7 0.7 1);/box $2;/" system/topoSetDict
+    run topoSet
+    foamDictionary constant/dynamicMeshDict -entry swimmerMotionCoeffs/follow -add true > /dev/null
+    [ -z "$3" ] || foamDictionary constant/dynamicMeshDict -entry "$3" -add "$4" > /dev/null
+    if pimpleFoam > log.pimpleFoam 2>&1; then fail "$1: accepted"; fi
+    grep -q "$5" log.pimpleFoam || { tail -20 log.pimpleFoam; fail "$1: message lacks '$5'"; }
+}
+expectError followJoined "(0.3 0.3 -1) (0.7 0.7 1)" "" "" "Keyword 'follow'.*joined to the other cells"
+expectError followWholeMesh "(-1 -1 -1) (2 2 1)" "" "" "Keyword 'follow'.*the whole mesh"
+expectError followOutOfPlane "(0.3 0.3 -1) (0.7 0.7 1)" swimmerMotionCoeffs/followDirections \
+    "((1 0 1))" "Keyword 'followDirections'.*leaves the plane"
+pass "follow on a zone joined to the mesh or on the whole mesh, or out of a 2D mesh's plane: refused, naming the keyword"

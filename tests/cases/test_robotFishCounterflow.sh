@@ -123,7 +123,10 @@ assert s.shape == p.shape and np.isfinite(p).all(), (s.shape, p.shape)
 du = np.abs(p[:, 2] - s[:, 2]).max()/np.abs(s[:, 2]).max()
 dF = np.abs(p[:, 6] - s[:, 6]).max()/np.abs(s[:, 6]).max()
 print(f"serial vs 2 ranks: body velocity relative difference {du:.2e}, force {dF:.2e}")
-# overset donors are chosen per processor in v1912: ~5e-4 at most
-assert du < 2e-3 and dF < 2e-3
+# overset donors are chosen per processor in v1912 where a split crosses
+# the C-grid (7.5e-3 measured in the followed channel); the decomposition
+# keeps the C-grid and its donors on one rank: 3e-9 (the linear solvers'
+# tolerance 1e-10)
+assert du < 1e-6 and dF < 1e-6
 PY
-pass "2 ranks: body velocity and force match serial within 2e-3"
+pass "2 ranks: body velocity and force match serial within 1e-6"

@@ -85,7 +85,8 @@ void Foam::oversetContainmentCheck::check
     // The background where it is now; a point on its boundary is inside (2D
     // overset meshes share their empty planes), the tolerance is round-off
     // of the span
-    boundBox inside(points, otherPoints_, true);
+    const boundBox current(points, otherPoints_, true);
+    boundBox inside(current);
     inside.inflate(1e-9);
 
     label nMoved = 0;
@@ -113,7 +114,7 @@ void Foam::oversetContainmentCheck::check
         << context << ": at time " << mesh_.time().timeName()
         << " the moving overset block would leave the background mesh: "
         << nOutside << " of " << nMoved << " moved points lie outside the background's bounding box "
-        << inside << ", in the box " << outside << "." << nl
+        << current << ", in the box " << outside << "." << nl
         << "    The run stops here, before the mesh is moved; every time"
         << " written so far is intact." << nl
         << "    Extend the background mesh in the direction of travel, or"
