@@ -3,7 +3,8 @@
 # sixDoFRigidBodyMotion, free in surge, sway and yaw (plane and axis
 # constraints), for a few fixed steps: the C-grid points are the closed-form
 # body wave carried by the rigid motion x = c + R (X + d - c0) of the
-# written state, the body recoils (sways and yaws) as a free swimmer does,
+# written state, the background follows the centre of mass along the
+# swimming direction only (follow's default), the body recoils (sways and yaws) as a free swimmer does,
 # a restart reproduces the body state, and 2 ranks match serial.
 . "$(dirname "$0")/lib/common.sh"
 tutorial="$SWIM_TOP/tutorials/selfPropelled/carangiform2D"
@@ -81,7 +82,14 @@ assert 1e-6 < abs(yaw) < 5 and abs(c[1]) > 1e-9, "no recoil"
 
 X = foamio.read_vector_list("constant/polyMesh/points")
 P = foamio.read_vector_list(f"{end}/polyMesh/points")
-moved = np.abs(P - X).max(axis=1) > 0
+# mergeMeshes keeps the background's points first, then the C-grid's; the
+# background follows the centre of mass's surge, not its sway
+nBackground = int(re.search(r"nPoints: (\d+)", open("log.blockMesh").read()).group(1))
+background = np.arange(len(X)) < nBackground
+errBackground = np.abs(P[background] - X[background] - [c[0] - c0[0], 0, 0]).max()
+print(f"{nBackground} background points: max |x - (X + surge)| = {errBackground:.2e}")
+assert errBackground < 1e-12 and abs(c[0] - c0[0]) > 1e-6
+moved = ~background
 xi = np.clip(X[:, 0], 0, 1)
 r = 0.5*(1 - np.cos(np.pi*t/0.05)) if t < 0.05 else 1.0
 a = 0.02 - 0.08*xi + 0.16*xi**2
@@ -95,7 +103,7 @@ assert err < 1e-12
 rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
 assert np.isfinite(rows).all() and rows[-1, 1] > 0, "body does not swim forward"
 PY
-pass "C-grid = closed-form wave carried by the sixDoF motion; the body recoils"
+pass "C-grid = closed-form wave carried by the sixDoF motion, background = its surge; the body recoils"
 
 state() {
     "$SWIMFOAM_PYTHON" - "$@" <<'PY'
