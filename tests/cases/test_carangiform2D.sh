@@ -82,15 +82,16 @@ assert a.keys() == b.keys() and len(a) == 4, (a, b)
 d = {k: abs(a[k] - b[k])/max(abs(b[k]), 1e-300) for k in a}
 print(f"restart vs straight: {a}, relative differences "
       + ", ".join(f"{k} {v:.1e}" for k, v in d.items()))
-# measured: position 1e-13, velocity 7e-14, acceleration 1.4e-10 (without
-# following the background: 2e-14, 2e-13, 5e-11). The flow restarts exact up
-# to round-off, which the explicit coupling carries on, and for one
-# thing: v1912 does not write the old-time mesh flux, which the backward
-# scheme's mesh flux uses in the first step after the restart; with the
-# whole mesh translating (follow), that reaches every face
+# measured with the background following (follow) and swimOverset:
+# position 2e-15, velocity 9e-14, acceleration 7e-11 (the flow restarts
+# exact up to round-off, which the explicit coupling carries on; with
+# v1912's trackingInverseDistance the acceleration differed by 1.4e-10, by
+# 3.5e-11 with Euler instead of backward in time, likely because v1912
+# does not write the old-time mesh flux, which the backward scheme's mesh
+# flux uses in the first step after a restart)
 assert d["time"] <= 1e-15
 assert d["position"] <= 1e-12 and d["velocity"] <= 1e-12
-assert d["acceleration"] <= 1e-9
+assert d["acceleration"] <= 1e-10
 PY
 pass "restart from $half reproduces the body state at $end"
 

@@ -125,8 +125,8 @@ dF = np.abs(p[:, 6] - s[:, 6]).max()/np.abs(s[:, 6]).max()
 print(f"serial vs 2 ranks: body velocity relative difference {du:.2e}, force {dF:.2e}")
 # overset donors are chosen per processor in v1912 where a split crosses
 # the C-grid (7.5e-3 measured in the followed channel); the decomposition
-# keeps the C-grid and its donors on one rank: 3e-9 (the linear solvers'
-# tolerance 1e-10)
+# keeps the C-grid and its donors on one rank: 3e-9 with that stencil,
+# 7e-9 with swimOverset (the linear solvers' tolerance 1e-10)
 assert du < 1e-6 and dF < 1e-6
 PY
 pass "2 ranks: body velocity and force match serial within 1e-6"
