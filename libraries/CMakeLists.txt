@@ -1,6 +1,8 @@
+add_subdirectory(core)
 add_subdirectory(kinematics)
 add_subdirectory(geometry)
 add_subdirectory(rigidBody)
 add_subdirectory(motionSolvers)
 add_subdirectory(functionObjects)
 add_subdirectory(overset)
+add_subdirectory(robot)

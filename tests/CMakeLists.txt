@@ -6,7 +6,8 @@ include(Catch)
 file(GLOB unitSources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.C)
 add_executable(swimUnitTests ${unitSources})
 target_link_libraries(swimUnitTests PRIVATE
-    swimKinematics swimGeometryLib swimRigidBody swimFunctionObjects swimEstimates swimOverset
+    swimKinematics swimGeometryLib swimRigidBody swimFunctionObjects swimEstimates
+    swimMotionSolvers swimOverset swimRobot
     Eigen3::Eigen Catch2::Catch2)
 set_target_properties(swimUnitTests PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
@@ -29,3 +30,10 @@ foreach(script ${caseTests})
         ENVIRONMENT "SWIMFOAM_TEST_WORK=${CMAKE_BINARY_DIR}/caseTests"
         TIMEOUT 900)
 endforeach()
+
+# Python tests: swimFoam's Python package (utilities/python), with pytest in
+# swimFoam's environment (foamDictionary, PYTHONPATH)
+add_test(NAME "python: swimfoam"
+    COMMAND bash -c ". '${CMAKE_SOURCE_DIR}/etc/bashrc' && exec \"$SWIMFOAM_PYTHON\" -m pytest -q -p no:cacheprovider '${CMAKE_SOURCE_DIR}/utilities/python/tests'"
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties("python: swimfoam" PROPERTIES TIMEOUT 300)

@@ -21,16 +21,15 @@ blockCells=$(awk '$1 == "rayBlock" && NF >= 3 {print $2; exit}' log.checkMesh)
 pass "mesh: $cells cells, $blockCells in the ray's block; checkMesh OK"
 
 solver=$(foamDictionary -entry application -value system/controlDict)
-for e in "adjustTimeStep no" "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
-         "writeControl timeStep" "writeInterval $steps" "writePrecision 17" \
-         "writeFormat ascii"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "adjustTimeStep no" "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
+           "writeControl timeStep" "writeInterval $steps" "writePrecision 17" \
+           "writeFormat ascii"
 # The fins at 90 % of their amplitude by the last step (the tutorial ramps
 # over half a beat)
 foamDictionary constant/dynamicMeshDict \
     -entry swimmerMotionCoeffs/kinematics/ramp/duration -set 0.05 > /dev/null
+# swimFoam's stencil writes its donors at the write times (checked below)
+foamDictionary system/fvSchemes -entry oversetInterpolation/writeStencil -add true > /dev/null
 rm -rf "$WORK/cownoseRayParallel"
 cp -r . "$WORK/cownoseRayParallel"
 run "$solver"
@@ -46,14 +45,14 @@ pass "moved mesh at t = $end: checkMesh OK"
 # the time selected)
 run surfaceMeshExtract -patches '(ray)' -latestTime rayEnd.obj
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "body state or ray surface wrong"
-import sys, math, numpy as np, foamio
+import sys, math, numpy as np, foamio, swimfoam
 end = float(sys.argv[1])
-rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert rows.ndim == 2 and len(rows) >= 3 and np.isfinite(rows).all(), "non-finite body history"
-print(f"{len(rows)} steps; at t = {rows[-1,0]:g}: position {rows[-1,1]:.3e} m, "
-      f"speed {rows[-1,2]:.3e} m/s, force {rows[-1,6]:.3e} N "
-      f"(pressure {rows[-1,4]:.3e}, viscous {rows[-1,5]:.3e})")
-assert np.abs(rows[:, 6]).max() > 0, "no force on the ray"
+rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert rows.rows() >= 3 and np.isfinite(rows.array()).all(), "non-finite body history"
+print(f"{rows.rows()} steps; at t = {rows['time'][-1]:g}: position {rows['position'][-1]:.3e} m, "
+      f"speed {rows['speed'][-1]:.3e} m/s, force {rows['F'][-1]:.3e} N "
+      f"(pressure {rows['Fpressure'][-1]:.3e}, viscous {rows['Fviscous'][-1]:.3e})")
+assert np.abs(rows["F"]).max() > 0, "no force on the ray"
 
 def obj(path):
     return np.array([[float(v) for v in l.split()[1:4]]
@@ -67,13 +66,7 @@ idx = np.array([label[tuple(p)] for p in S])
 X, P = X0[idx], P0[idx]
 assert len(X) > 100
 
-state = {}
-for line in open(f"{sys.argv[1]}/uniform/swimmerBodyState"):
-    w = line.replace(";", " ").split()
-    if len(w) == 2:
-        try: state[w[0]] = float(w[1])
-        except ValueError: pass
-pos = state["position"]
+pos = swimfoam.scalar(f"{sys.argv[1]}/uniform/swimmerBodyState", "position")
 
 # cownoseRay arc model (kinematics.md 1), the tutorial's parameters; the
 # ray's surface is within innerDistance of itself, so weight 1
@@ -104,23 +97,68 @@ assert err < 1e-9
 PY
 pass "body state finite; ray surface = closed-form fin deformation + surge displacement"
 
-cd "$WORK/cownoseRayParallel"
-run decomposePar
-mpirun -np 2 "$solver" -parallel > "log.$solver.parallel" 2>&1 \
-    || { tail -20 "log.$solver.parallel"; fail "parallel $solver"; }
-"$SWIMFOAM_PYTHON" - "$WORK/cownoseRay/postProcessing/swimmerMotion/0/body.dat" <<'PY' \
-    || fail "decomposed body history differs from serial"
-import sys, numpy as np
-s = np.loadtxt(sys.argv[1])
-p = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert s.shape == p.shape and np.isfinite(p).all(), (s.shape, p.shape)
-dF = np.abs(p[:, 6] - s[:, 6]).max()/np.abs(s[:, 6]).max()
-du = np.abs(p[:, 2] - s[:, 2]).max()/np.abs(s[:, 2]).max()
-dx = np.abs(p[:, 1] - s[:, 1]).max()/max(np.abs(s[:, 1]).max(), 1e-300)
-print(f"serial vs 2 ranks: force {dF:.2e}, speed {du:.2e}, position {dx:.2e} (relative)")
-# v1912 overset picks donors per processor: forces differ ~5e-4
-# measured: force 5.5e-4, speed 4.9e-4, position 2.6e-3 (of its largest
-# value; the position after the first steps carries the early difference)
-assert dF < 2e-3 and du < 2e-3 and dx < 5e-3
+# The overset cell types on the ray's default block (which floods v1912's
+# inverse-distance stencils): the holes are exactly the background cells
+# whose centres lie inside the moved ray surface (an independent ray-parity
+# test against rayEnd.obj), and every acceptor has donors
+run postProcess -func writeCellCentres -time "$end"
+"$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "overset cell types wrong on the ray's block"
+import sys, numpy as np, foamio, stencilio
+end = sys.argv[1]
+types = stencilio.read_scalar_field(f"{end}/cellTypes")
+zone = stencilio.read_scalar_field(f"{end}/zoneID").astype(int)
+C = foamio.read_vector_list(f"{end}/C")
+V, F = [], []
+for l in open("rayEnd.obj"):
+    if l.startswith("v "):
+        V.append([float(v) for v in l.split()[1:4]])
+    elif l.startswith("f "):
+        idx = [int(v.split("/")[0]) - 1 for v in l.split()[1:]]
+        F += [(idx[0], idx[k], idx[k + 1]) for k in range(1, len(idx) - 1)]
+V, F = np.array(V), np.array(F)
+a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+lo, hi = V.min(axis=0), V.max(axis=0)
+cand = np.flatnonzero((zone == 0) & np.all((C >= lo) & (C <= hi), axis=1))
+def crossings(p, d):
+    e1, e2 = b - a, c - a
+    pv = np.cross(d, e2)
+    det = np.einsum("ij,ij->i", e1, pv)
+    ok = np.abs(det) > 1e-300
+    tv = p - a
+    u = np.einsum("ij,ij->i", tv, pv)/np.where(ok, det, 1)
+    qv = np.cross(tv, e1)
+    v = (qv @ d)/np.where(ok, det, 1)
+    t = np.einsum("ij,ij->i", e2, qv)/np.where(ok, det, 1)
+    return np.sum(ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 0))
+dirs = [np.array(d)/np.linalg.norm(d) for d in ((0.31, 0.52, 0.79), (-0.63, 0.27, 0.73), (0.45, -0.81, 0.38))]
+inside = np.zeros(len(C), bool)
+for i in cand:
+    inside[i] = sum(crossings(C[i], d) % 2 for d in dirs) >= 2
+holes = types == 2
+print(f"background cells in the ray's box {cand.size}, inside the ray {inside.sum()}, "
+      f"holes {holes.sum()} (in the block {(holes & (zone != 0)).sum()}), differing {(holes != inside).sum()}")
+assert np.array_equal(holes, inside)
+acc = np.flatnonzero(types == 1)
+st = stencilio.read_stencils(".", end)
+assert set(st) == set(acc.tolist()), (len(st), acc.size)
+assert all(len(d) > 0 for d in st.values())
+print(f"acceptors {acc.size}, each with donors ({min(len(d) for d in st.values())}-{max(len(d) for d in st.values())})")
 PY
-pass "2 ranks: body history matches serial"
+pass "ray's default block: holes exactly inside the ray, every acceptor with donors"
+
+cd "$WORK/cownoseRayParallel"
+runDecomposed "$solver"
+# body.dat: F, speed, position. v1912 overset picks
+# donors per processor: forces differ ~5e-4; measured: force 5.5e-4, speed
+# 4.9e-4, position 2.6e-3 (of its largest value; the position after the
+# first steps carries the early difference)
+compareWithSerial "$WORK/cownoseRay/postProcessing/swimmerMotion/0/body.dat" \
+    postProcessing/swimmerMotion/0/body.dat F:2e-3 speed:2e-3 position:5e-3
+"$SWIMFOAM_PYTHON" - "$WORK/cownoseRay" "$end" <<'PY' || fail "decomposed stencil differs from serial"
+import sys, stencilio
+nAcc, differ, dw = stencilio.compare(stencilio.read_stencils(sys.argv[1], sys.argv[2]),
+                                     stencilio.read_stencils(".", sys.argv[2]))
+print(f"2 ranks: {nAcc} acceptors, {len(differ)} with other donors, max weight difference {dw:.1e}")
+assert not differ and dw < 1e-12
+PY
+pass "2 ranks: body history matches serial, the same overset stencil"

@@ -160,6 +160,7 @@ expectError() {  # expectError NAME ZONEBOX ENTRY VALUE PATTERN
     run blockMesh
     sed -i "s/box (0.3 0.3 -1) (0.7 0.7 1);/box $2;/" system/topoSetDict
     run topoSet
+    run createBaffles -overwrite
     foamDictionary constant/dynamicMeshDict -entry swimmerMotionCoeffs/follow -add true > /dev/null
     [ -z "$3" ] || foamDictionary constant/dynamicMeshDict -entry "$3" -add "$4" > /dev/null
     if pimpleFoam > log.pimpleFoam 2>&1; then fail "$1: accepted"; fi

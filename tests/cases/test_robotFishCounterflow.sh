@@ -18,13 +18,10 @@ freshCase "$tutorial" robotFishCounterflow
 ./Allrun -meshOnly -frequency 2 -flow counterflow > log.Allrun 2>&1 \
     || { tail log.Allrun; fail "mesh generation"; }
 solver=$(foamDictionary -entry application -value system/controlDict)
-for e in "adjustTimeStep no" "deltaT $dt" \
-         "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
-         "writeControl timeStep" "writeInterval $steps" "writePrecision 17" \
-         "writeFormat ascii"; do
-    set -- $e
-    foamDictionary system/controlDict -entry "$1" -set "$2" > /dev/null
-done
+setControl "adjustTimeStep no" "deltaT $dt" \
+           "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
+           "writeControl timeStep" "writeInterval $steps" "writePrecision 17" \
+           "writeFormat ascii"
 for e in p/relTol:0 pFinal/relTol:0 p/tolerance:1e-10 pFinal/tolerance:1e-10 \
          pcorr.\*/tolerance:1e-10; do
     foamDictionary system/fvSolution -entry "solvers/${e%%:*}" -set "${e#*:}" > /dev/null
@@ -68,11 +65,11 @@ pass "moved mesh OK; counterflow: inlet ahead of the fish, inflow 0.05 m/s again
 
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "body state or moved points wrong"
 import math, re, sys
-import numpy as np, foamio
+import numpy as np, foamio, swimfoam
 end = sys.argv[1]
-rows = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert np.isfinite(rows).all(), "non-finite body history"
-t, x, u, F = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 6]
+rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+assert np.isfinite(rows.array()).all(), "non-finite body history"
+t, x, u, F = rows["time"], rows["position"], rows["speed"], rows["F"]
 print(f"{len(t)} rows; t = {t[-1]:g}: position {x[-1]:.3e} m, speed {u[-1]:.3e} m/s, "
       f"first force {F[0]:.3e} N, last {F[-1]:.3e} N")
 # the first step: the body at rest in the +x counterflow, the wave at 1/50
@@ -82,12 +79,7 @@ assert F[0] < 0
 # rigid surge along -x
 L, lam, f, a_rate = 0.3, 0.285, 2.0, 10.0
 time = float(end)
-state = {}
-for line in open(f"{end}/uniform/swimmerBodyState"):
-    w = line.replace(";", " ").split()
-    if len(w) == 2:
-        state[w[0]] = w[1]
-pos = float(state["position"])
+pos = swimfoam.scalar(f"{end}/uniform/swimmerBodyState", "position")
 X = foamio.read_vector_list("constant/polyMesh/points")
 P = foamio.read_vector_list(f"{end}/polyMesh/points")
 # mergeMeshes keeps the background's points first, then the C-grid's
@@ -111,22 +103,12 @@ PY
 pass "body state finite, first force is drag; C-grid = closed-form wave + surge, background = surge"
 
 cd "$WORK/robotFishCounterflowParallel"
-run decomposePar
-mpirun -np 2 "$solver" -parallel > "log.$solver.parallel" 2>&1 \
-    || fail "parallel $solver"
-"$SWIMFOAM_PYTHON" - "$WORK/robotFishCounterflow/postProcessing/swimmerMotion/0/body.dat" <<'PY' \
-    || fail "decomposed body history differs from serial"
-import sys, numpy as np
-s = np.loadtxt(sys.argv[1])
-p = np.loadtxt("postProcessing/swimmerMotion/0/body.dat")
-assert s.shape == p.shape and np.isfinite(p).all(), (s.shape, p.shape)
-du = np.abs(p[:, 2] - s[:, 2]).max()/np.abs(s[:, 2]).max()
-dF = np.abs(p[:, 6] - s[:, 6]).max()/np.abs(s[:, 6]).max()
-print(f"serial vs 2 ranks: body velocity relative difference {du:.2e}, force {dF:.2e}")
-# overset donors are chosen per processor in v1912 where a split crosses
-# the C-grid (7.5e-3 measured in the followed channel); the decomposition
-# keeps the C-grid and its donors on one rank: 3e-9 with that stencil,
-# 7e-9 with swimOverset (the linear solvers' tolerance 1e-10)
-assert du < 1e-6 and dF < 1e-6
-PY
+runDecomposed "$solver"
+# body.dat: speed and F. Overset donors are chosen per processor in v1912
+# where a split crosses the C-grid (7.5e-3 measured with
+# trackingInverseDistance in the followed channel); the decomposition keeps
+# the C-grid and its donors on one rank: 3e-9 with that stencil, 7e-9 with
+# swimOverset (the linear solvers' tolerance 1e-10)
+compareWithSerial "$WORK/robotFishCounterflow/postProcessing/swimmerMotion/0/body.dat" \
+    postProcessing/swimmerMotion/0/body.dat speed:1e-6 F:1e-6
 pass "2 ranks: body velocity and force match serial within 1e-6"

@@ -59,20 +59,7 @@ C = foamio.read_vector_list("0.1/C")
 X = foamio.read_vector_list("0.1/polyMesh/points")
 faces = stencilio.read_faces("constant/polyMesh/faces")
 start, n = stencilio.patch_range("constant/polyMesh/boundary", "foil")
-# Each quad of the extruded wall has one edge on the back plane
-zmin = X[:, 2].min()
-edges = []
-for f in faces[start:start + n]:
-    back = [p for p in f if abs(X[p, 2] - zmin) < 1e-9]
-    assert len(back) == 2
-    edges.append(back)
-e = np.array(edges)
-a, b = X[e[:, 0], :2], X[e[:, 1], :2]
-x, y = C[:, 0:1], C[:, 1:2]
-# crossings of the ray from each centre in +x with each edge
-cond = (a[:, 1] > y) != (b[:, 1] > y)
-xc = a[:, 0] + (y - a[:, 1])*(b[:, 0] - a[:, 0])/np.where(cond, b[:, 1] - a[:, 1], 1)
-inside = (np.sum(cond & (xc > x), axis=1) % 2 == 1) & (zone == 0)
+inside = stencilio.inside_outline(C, X, faces, range(start, start + n)) & (zone == 0)
 holes = types == 2
 print(f"background cells inside the foil: {inside.sum()}, holes: {holes.sum()}, "
       f"in the block: {(holes & (zone != 0)).sum()}, differing: {(inside != holes).sum()}")
@@ -81,27 +68,7 @@ PY
 pass "holes = the background cells inside the foil, no others"
 
 # Decompositions: 2 ranks along x, 3 along y, to t = 0.02
-for layout in "2 (2 1 1)" "3 (1 3 1)"; do
-    n=${layout%% *}; dirs=${layout#* }
-    rm -rf "$WORK/swimOverset.np$n" && cp -r "$base" "$WORK/swimOverset.np$n"
-    ( cd "$WORK/swimOverset.np$n"
-      foamDictionary system/controlDict -entry endTime -set 0.02 > /dev/null
-      foamDictionary system/decomposeParDict -entry numberOfSubdomains -set "$n" > /dev/null
-      foamDictionary system/decomposeParDict -entry coeffs/n -set "$dirs" > /dev/null
-      run decomposePar
-      mpirun -np "$n" overPimpleDyMFoam -parallel > log.overPimpleDyMFoam 2>&1 \
-          || { tail -30 log.overPimpleDyMFoam; fail "overPimpleDyMFoam on $n ranks"; } )
-done
-"$SWIMFOAM_PYTHON" - "$WORK" <<'PY' || fail "decomposed stencils differ from serial"
-import sys, stencilio
-work = sys.argv[1]
-serial = stencilio.read_stencils(".", "0.02")
-for n in (2, 3):
-    par = stencilio.read_stencils(f"{work}/swimOverset.np{n}", "0.02")
-    nAcc, differ, dw = stencilio.compare(serial, par)
-    print(f"{n} ranks: {nAcc} acceptors, {len(differ)} with other donors, max weight difference {dw:.1e}")
-    assert not differ and dw < 1e-12
-PY
+stencilDecompositions overPimpleDyMFoam "$base" 0.02 0.02
 pass "1, 2 and 3 ranks: same donors, weights to 1e-12"
 
 # Forces with converged linear solvers, serial against 2 ranks. The stencils
@@ -114,8 +81,10 @@ pass "1, 2 and 3 ranks: same donors, weights to 1e-12"
   foamDictionary system/controlDict -entry endTime -set 0.01 > /dev/null
   foamDictionary system/controlDict -entry libs -set "(overset swimOverset)" > /dev/null
   foamDictionary system/fvSchemes -entry oversetInterpolation -set "{ method swimOverset; }" > /dev/null
+  # (symGaussSeidel stalls near 3e-12 for U: converged to that)
   for s in p pFinal '"pcorr.*"' '"U.*"'; do
-      foamDictionary system/fvSolution -entry "solvers/$s/tolerance" -set 1e-15 > /dev/null
+      tol=1e-15; [ "$s" = '"U.*"' ] && tol=1e-11
+      foamDictionary system/fvSolution -entry "solvers/$s/tolerance" -set $tol > /dev/null
       foamDictionary system/fvSolution -entry "solvers/$s/relTol" -set 0 > /dev/null
       foamDictionary system/fvSolution -entry "solvers/$s/maxIter" -set 2000 > /dev/null
   done
@@ -142,8 +111,20 @@ cp -r postProcessing/swimOverset/0.06 "$WORK/swimOverset.0.06"
 rm -rf 0.06 0.07 0.08 0.09 0.1 postProcessing/swimOverset/0.06
 foamDictionary system/controlDict -entry endTime -set 0.06 > /dev/null
 LOGSUFFIX=.restart run overPimpleDyMFoam
-cmp -s postProcessing/swimOverset/0.06/serial "$WORK/swimOverset.0.06/serial" \
-    || fail "restart stencil differs"
+# (the restarted time 0.05 + 5 dt and the uninterrupted 30 dt differ in the
+# last bit, and so do the moved points: the weights may differ by round-off)
+"$SWIMFOAM_PYTHON" - "$WORK" <<'PY' || fail "restart stencil differs"
+import os, shutil, sys, stencilio
+work = sys.argv[1]
+ref = f"{work}/swimOverset.ref"
+os.makedirs(f"{ref}/postProcessing/swimOverset", exist_ok=True)
+shutil.rmtree(f"{ref}/postProcessing/swimOverset/0.06", ignore_errors=True)
+shutil.copytree(f"{work}/swimOverset.0.06", f"{ref}/postProcessing/swimOverset/0.06")
+nAcc, differ, dw = stencilio.compare(stencilio.read_stencils(".", "0.06"),
+                                     stencilio.read_stencils(ref, "0.06"))
+print(f"restart: {nAcc} acceptors, {len(differ)} with other donors, max weight difference {dw:.1e}")
+assert not differ and dw < 1e-12
+PY
 pass "restart from 0.05 gives the same stencil at 0.06"
 
 # Bad input: each stops with an error that names it

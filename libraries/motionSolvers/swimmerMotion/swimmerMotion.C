@@ -11,6 +11,9 @@
 #include "Time.H"
 #include "volFields.H"
 #include "twoDPointCorrector.H"
+#include "planarMotionCheck.H"
+#include "wallPolyPatch.H"
+#include "restartTimeCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -61,7 +64,62 @@ Foam::labelList Foam::swimmerMotion::bodyPatches(const dictionary& dict) const
             ids.insert(patchi);
         }
     }
+    if (ids.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'bodyPatches' in dictionary " << dict.name()
+            << " is empty: the body's force would be zero. Give the wall"
+            << " patches of the swimmer; valid patches: " << patches.names()
+            << exit(FatalIOError);
+    }
     return ids.sortedToc();
+}
+
+
+void Foam::swimmerMotion::checkBodyPatches
+(
+    const dictionary& dict,
+    const labelList& cells
+) const
+{
+    // The force is that of the moved body: a patch that is no wall, or a
+    // wall outside the moved zone (the background's), would falsify it
+    bitSet inZone(mesh().nCells());
+    inZone.set(cells);
+
+    const polyBoundaryMesh& patches = mesh().boundaryMesh();
+    wordList bad;
+    for (const label patchi : bodyPatches_)
+    {
+        const polyPatch& pp = patches[patchi];
+        label nOutside = 0;
+        for (const label celli : pp.faceCells())
+        {
+            if (!inZone.test(celli))
+            {
+                ++nOutside;
+            }
+        }
+        const bool isWall = isA<wallPolyPatch>(pp);
+        if
+        (
+            !isWall
+         || returnReduce(nOutside, sumOp<label>()) > 0
+         || returnReduce(pp.size(), sumOp<label>()) == 0
+        )
+        {
+            bad.append(pp.name() + (isWall ? "" : " (type " + pp.type() + ")"));
+        }
+    }
+    if (bad.size())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'bodyPatches' in dictionary " << dict.name()
+            << ": " << bad << " are not wall patches (with faces) of the"
+            << " moved cellZone '" << dict.get<word>("cellZone") << "'."
+            << " Give only the swimmer's walls inside that zone"
+            << exit(FatalIOError);
+    }
 }
 
 
@@ -187,6 +245,7 @@ Foam::swimmerMotion::swimmerMotion
             coeffDict(), "rhoInf", 1, kinematicsInput::positive()
         )
     ),
+    divergenceCheck_(coeffDict()),
     forces_(),
     lastTimeIndex_(-1),
     lastTime_(0),
@@ -198,6 +257,9 @@ Foam::swimmerMotion::swimmerMotion
     follower_(),
     points_(mesh.points())
 {
+    // Before the solver reads the fields (and this the body state)
+    restartTimeCheck::checkStart(time(), typeName);
+
     if (points0_.size() != mesh.nPoints())
     {
         FatalErrorInFunction
@@ -217,11 +279,18 @@ Foam::swimmerMotion::swimmerMotion
     syncTools::syncPointList(mesh, isMoved, orEqOp<bool>(), false);
     zonePoints_ = findIndices(isMoved, true);
     zonePoints0_ = pointField(points0_, zonePoints_);
+    checkBodyPatches(coeffDict(), cells);
 
     const twoDPointCorrector& twoD = twoDPointCorrector::New(mesh);
     if (twoD.required())
     {
         planeNormal_ = twoD.planeNormal();
+        const planarMotionCheck planar(planeNormal_);
+        planar.checkKinematics
+        (
+            *kinematics_, zonePoints0_, time().startTime().value()
+        );
+        planar.checkDirection(body_->direction(), coeffDict());
     }
 
     follower_ = followingBackground::New
@@ -342,6 +411,14 @@ void Foam::swimmerMotion::solve()
         forces_ ? forces_->total() : Zero,
         forces_ ? forces_->moment() : Zero,
         newStep
+    );
+    divergenceCheck_.check
+    (
+        *body_,
+        forces_ ? forces_->total() : Zero,
+        forces_ ? forces_->moment() : Zero,
+        time().value(),
+        typeName
     );
 
     points_ = placePoints(time().value());

@@ -29,7 +29,8 @@ Description
     once per outer corrector under overSwimFoam (strong coupling). The body history is
     written to postProcessing/swimmerMotion/<startTime>/body.dat, the body
     state into every time directory (uniform/swimmerBodyState); a restart
-    from a time without that state is an error.
+    from a time without that state, or from a time directory left half
+    written (restartTimeCheck), is an error.
 
     Before the mesh is moved, every cell with a moved point is checked for
     inversion; a
@@ -54,11 +55,16 @@ Usage
     swimmerMotionCoeffs
     {
         cellZone        movingZone;     // the overset block
-        bodyPatches     (foil);         // the swimmer's wall patches
+        bodyPatches     (foil);         // the swimmer's wall patches, all
+                                        // inside cellZone (not empty)
         extent          none;           // none | distance, see deformationExtent
         checkCells      true;           // inversion check (default true);
                                         // an overset block is also checked
                                         // to stay inside its background
+        maxAcceleration 1e3;            // [m/s^2], default 1e3: a larger
+                                        // or non-finite body acceleration,
+                                        // or a non-finite force, stops the
+                                        // run (bodyDivergenceCheck)
         follow          true;           // optional, default false: the
                                         // background translates with the
                                         // body, see followingBackground
@@ -80,6 +86,14 @@ Usage
     }
     \endverbatim
 
+    On a 2D mesh the motion must lie in the mesh plane: the kinematics'
+    'vertical' axis is the empty direction and 'longitudinal' lies in the
+    plane (e.g. vertical (0 1 0) for a mesh in the x-z plane; the default
+    (0 0 1) fits the x-y plane). A frame whose motion, or a swimming
+    direction that, has a component along the empty direction is refused
+    at start-up, naming the axis, the empty direction and the entry to
+    change (planarMotionCheck); the frame is not chosen for the user.
+
 SourceFiles
     swimmerMotion.C
 
@@ -96,6 +110,7 @@ SourceFiles
 #include "oversetContainmentCheck.H"
 #include "followingBackground.H"
 #include "bodyMotion.H"
+#include "bodyDivergenceCheck.H"
 #include "swimForces.H"
 #include "OFstream.H"
 
@@ -132,6 +147,9 @@ class swimmerMotion
 
         //- Fluid density for the forces
         scalar rhoInf_;
+
+        //- Stop a diverging coupling before the step is written
+        const bodyDivergenceCheck divergenceCheck_;
 
         //- Force integration, made at the first solve (the fields exist)
         mutable autoPtr<swimForces> forces_;
@@ -170,6 +188,13 @@ class swimmerMotion
 
         //- Body patch indices (FatalIOError listing the patches)
         labelList bodyPatches(const dictionary& dict) const;
+
+        //- Refuse body patches that are not walls of the moved zone
+        void checkBodyPatches
+        (
+            const dictionary& dict,
+            const labelList& cells
+        ) const;
 
         //- Read the body state of a restart (an error if it is missing)
         void readBodyState();

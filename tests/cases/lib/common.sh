@@ -24,3 +24,60 @@ freshCase() {
     cp -r "$1" "$WORK/$2"
     cd "$WORK/$2"
 }
+
+# setControl "KEY VALUE" ... : set entries of the case's system/controlDict
+setControl() {
+    local e
+    for e in "$@"; do
+        foamDictionary system/controlDict -entry "${e%% *}" -set "${e#* }" > /dev/null \
+            || fail "cannot set ${e%% *} in $PWD/system/controlDict"
+    done
+}
+
+# runDecomposed APP [ARGS] : decomposePar, then APP on the ranks of
+# system/decomposeParDict, log in log.APP.parallel
+runDecomposed() {
+    local app=$1; shift
+    run decomposePar
+    local n
+    n=$(foamDictionary -entry numberOfSubdomains -value system/decomposeParDict) \
+        || fail "no numberOfSubdomains in $PWD/system/decomposeParDict"
+    mpirun -np "$n" "$app" -parallel "$@" > "log.$app.parallel" 2>&1 \
+        || { tail -30 "log.$app.parallel" >&2; fail "$app on $n ranks (see $PWD/log.$app.parallel)"; }
+}
+
+# compareWithSerial SERIAL PARALLEL COLUMN:TOL ... : the decomposed run's
+# table (body.dat, ...) against the serial one's, row by row: for each
+# column, the largest difference relative to the serial column's largest
+# magnitude must stay below TOL (same shape, all finite)
+compareWithSerial() {
+    "$SWIMFOAM_PYTHON" "$SWIM_TOP/tests/cases/lib/compareRuns.py" "$@" \
+        || fail "decomposed run differs from serial ($2 against $1)"
+}
+
+# stencilDecompositions APP BASE TIME [END] : swimOverset's stencil written at
+# TIME by the current (serial) case against copies of the case BASE run with
+# APP (to END if given) on 2 ranks (simple along x) and 3 ranks (along y):
+# the same donors for every acceptor, by undecomposed cell index, and the
+# same weights to 1e-12 (the case writes with writeStencil true)
+stencilDecompositions() {
+    local app=$1 base=$2 time=$3 end=${4:-} layout n
+    for layout in "2 (2 1 1)" "3 (1 3 1)"; do
+        n=${layout%% *}
+        rm -rf "$base.np$n" && cp -r "$base" "$base.np$n"
+        ( cd "$base.np$n"
+          [ -z "$end" ] || setControl "endTime $end"
+          foamDictionary system/decomposeParDict -entry numberOfSubdomains -set "$n" > /dev/null
+          foamDictionary system/decomposeParDict -entry coeffs/n -set "${layout#* }" > /dev/null
+          runDecomposed "$app" )
+    done
+    "$SWIMFOAM_PYTHON" - "$base" "$time" <<'PY' || fail "decomposed stencils differ from serial"
+import sys, stencilio
+base, time = sys.argv[1:3]
+serial = stencilio.read_stencils(".", time)
+for n in (2, 3):
+    nAcc, differ, dw = stencilio.compare(serial, stencilio.read_stencils(f"{base}.np{n}", time))
+    print(f"{n} ranks: {nAcc} acceptors, {len(differ)} with other donors, max weight difference {dw:.1e}")
+    assert not differ and dw < 1e-12
+PY
+}

@@ -4,7 +4,7 @@
   License: GPL-3.0-or-later (see LICENSE)
 
 Class
-    Foam::bodyMotions::surge
+    Foam::bodyMotions::surgeBody
 
 Description
     Body free in surge only (every other degree of freedom restrained):
@@ -30,7 +30,8 @@ Usage
     body
     {
         type        surge;
-        mass        12;             // [kg] > 0, or volume and density:
+        mass        12;             // [kg] > 0, or instead (not both)
+                                    // volume and density:
         // volume   0.012;  density 1000;
         initialVelocity 0;          // [m/s], default 0; starts unaccelerated
         newmark     { beta 0.25; gamma 0.5; }
@@ -49,8 +50,8 @@ SourceFiles
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef bodyMotions_surge_H
-#define bodyMotions_surge_H
+#ifndef bodyMotions_surgeBody_H
+#define bodyMotions_surgeBody_H
 
 #include "bodyMotion.H"
 #include "newmarkSurge.H"
@@ -63,7 +64,7 @@ namespace Foam
 namespace bodyMotions
 {
 
-class surge
+class surgeBody
 :
     public bodyMotion
 {
@@ -100,7 +101,7 @@ public:
 
     // Constructors
 
-        surge
+        surgeBody
         (
             const dictionary& dict,
             const vector& direction,

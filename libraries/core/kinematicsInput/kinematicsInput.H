@@ -1,0 +1,147 @@
+/*---------------------------------------------------------------------------*\
+  swimFoam: bio-inspired swimmer simulation on OpenFOAM
+  Copyright (C) 2026 swimFoam developers
+  License: GPL-3.0-or-later (see LICENSE)
+
+Namespace
+    Foam::kinematicsInput
+
+Description
+    Reading of bounded scalar parameters from a dictionary, so that every
+    out-of-range input fails with a FatalIOError naming the dictionary, the
+    keyword, the value read and the accepted range.
+
+    Angles are given in degrees in the dictionary and returned in radians.
+
+SourceFiles
+    kinematicsInput.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef kinematicsInput_H
+#define kinematicsInput_H
+
+#include "dictionary.H"
+#include "Enum.H"
+#include "Function1.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace kinematicsInput
+{
+
+//- An interval; each end open or closed, an infinite end written as +-GREAT
+struct range
+{
+    scalar min;
+    scalar max;
+    bool minOpen;
+    bool maxOpen;
+
+    bool contains(const scalar x) const;
+
+    //- "(0, 180)", "[0, inf)", ...
+    string str() const;
+};
+
+//- (0, inf)
+range positive();
+
+//- [0, inf)
+range nonNegative();
+
+//- Required scalar within the range
+scalar read(const dictionary& dict, const word& key, const range& r);
+
+//- Optional scalar within the range
+scalar readOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar deflt,
+    const range& r
+);
+
+//- Required angle in degrees within the range (degrees), returned in radians
+scalar readAngle(const dictionary& dict, const word& key, const range& deg);
+
+//- Optional angle in degrees, returned in radians
+scalar readAngleOrDefault
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar defltDeg,
+    const range& deg
+);
+
+//- Which of two alternative keywords is given (true: the first); giving
+//  both or neither is a FatalIOError naming both (with their descriptions)
+bool exactlyOne
+(
+    const dictionary& dict,
+    const word& first,
+    const string& firstNote,
+    const word& second,
+    const string& secondNote
+);
+
+//- Required positive integer
+label readCount(const dictionary& dict, const word& key, const label minValue);
+
+//- Optional enumeration entry: Enum::getOrDefault, whose error for an
+//  unknown name does not say which keyword holds it; this one names the
+//  keyword and lists the valid names
+template<class EnumType>
+EnumType readEnumOrDefault
+(
+    const Enum<EnumType>& names,
+    const dictionary& dict,
+    const word& key,
+    const EnumType deflt
+)
+{
+    const entry* eptr = dict.findEntry(key, keyType::LITERAL);
+    if (eptr && !names.found(eptr->get<word>()))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword '" << key << "' in dictionary " << dict.name()
+            << " is '" << eptr->get<word>() << "'; valid: "
+            << names.sortedToc() << exit(FatalIOError);
+    }
+    return names.getOrDefault(key, dict, deflt);
+}
+
+//- Refuse a user Function1 that is not finite somewhere on [x0, x1]: it
+//  is sampled at n + 1 equidistant points with floating-point traps held
+//  (a pole must not crash the run with SIGFPE); the FatalIOError names the
+//  entry, the variable ('x', 't', ...) and where the value is not finite
+void checkFinite
+(
+    const Function1<scalar>& f,
+    const dictionary& dict,
+    const word& key,
+    const word& variable,
+    const scalar x0,
+    const scalar x1,
+    const label n = 1000
+);
+
+//- Fatal error for a value outside its range
+void rangeError
+(
+    const dictionary& dict,
+    const word& key,
+    const scalar value,
+    const range& r
+);
+
+} // End namespace kinematicsInput
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
