@@ -254,6 +254,7 @@ Foam::swimmerMotion::swimmerMotion
     planeNormal_(Zero),
     inversionCheck_(),
     containmentCheck_(),
+    follower_(),
     points_(mesh.points())
 {
     // Before the solver reads the fields (and this the body state)
@@ -290,6 +291,17 @@ Foam::swimmerMotion::swimmerMotion
             *kinematics_, zonePoints0_, time().startTime().value()
         );
         planar.checkDirection(body_->direction(), coeffDict());
+    }
+
+    follower_ = followingBackground::New
+    (
+        coeffDict(), mesh, points0_, zonePoints_, body_->direction(),
+        planeNormal_
+    );
+    if (follower_)
+    {
+        Info<< typeName << ": the background follows the body (projector "
+            << follower_->projector() << ")" << endl;
     }
 
     const deformationExtent extent(coeffDict());
@@ -356,6 +368,10 @@ Foam::tmp<Foam::pointField> Foam::swimmerMotion::placePoints(const scalar t) con
         const vector dx = x[i] - X[i];
         points[zonePoints_[i]] = X[i] + dx - (dx & planeNormal_)*planeNormal_;
     }
+    if (follower_)
+    {
+        follower_->place(body_->translation(), points);
+    }
     return tpoints;
 }
 
@@ -420,6 +436,11 @@ void Foam::swimmerMotion::solve()
         Info<< typeName << ": body x = " << body_->position()
             << " U = " << body_->speed() << " a = " << body_->acceleration()
             << " F = " << fluidForce();
+        if (follower_)
+        {
+            Info<< " background shift "
+                << follower_->shift(body_->translation());
+        }
         if (!newStep)
         {
             Info<< " coupling iteration " << body_->couplingIterations()

@@ -37,6 +37,11 @@ Description
     motion that would invert cells stops the run with the time, the number
     of bad cells and their location.
 
+    With 'follow true' the background of an overset mesh translates with
+    the body (followingBackground), so the block stays where it is relative
+    to the background however far the body swims; the containment check
+    then compares the block with the background where it is now.
+
     Works with dynamicOversetFvMesh (stock overPimpleDyMFoam) and with
     dynamicMotionSolverFvMesh (pimpleFoam).
 
@@ -60,6 +65,9 @@ Usage
                                         // or non-finite body acceleration,
                                         // or a non-finite force, stops the
                                         // run (bodyDivergenceCheck)
+        follow          true;           // optional, default false: the
+                                        // background translates with the
+                                        // body, see followingBackground
 
         rhoInf          1000;           // fluid density [kg/m^3]; required
                                         // for surge, else default 1
@@ -100,6 +108,7 @@ SourceFiles
 #include "deformationExtent.H"
 #include "cellInversionCheck.H"
 #include "oversetContainmentCheck.H"
+#include "followingBackground.H"
 #include "bodyMotion.H"
 #include "bodyDivergenceCheck.H"
 #include "swimForces.H"
@@ -164,6 +173,9 @@ class swimmerMotion
         //- Check that an overset block stays inside its background (empty
         //- when the moved cells are not a separate mesh component)
         autoPtr<oversetContainmentCheck> containmentCheck_;
+
+        //- The background translating with the body (empty: still)
+        autoPtr<followingBackground> follower_;
 
         //- Points at the last solve
         pointField points_;

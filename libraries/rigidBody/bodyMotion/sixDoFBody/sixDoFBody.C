@@ -125,6 +125,12 @@ Foam::scalar Foam::bodyMotions::sixDoFBody::acceleration() const
 }
 
 
+Foam::vector Foam::bodyMotions::sixDoFBody::translation() const
+{
+    return motion_->centreOfMass() - motion_->initialCentreOfMass();
+}
+
+
 Foam::tensor Foam::bodyMotions::sixDoFBody::rotation() const
 {
     return motion_->orientation() & initialOrientation_.T();
