@@ -69,14 +69,6 @@ namespace
 }
 
 
-const Foam::Enum<Foam::swimOversetStencil::holeCellsType>
-Foam::swimOversetStencil::holeCellsTypeNames
-({
-    { holeCellsType::centre, "centre" },
-    { holeCellsType::overlap, "overlap" },
-});
-
-
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
 void Foam::swimOversetStencil::readZones()
@@ -310,8 +302,6 @@ void Foam::swimOversetStencil::cutHoles
 {
     const labelList& zoneID = this->zoneID();
     const pointField& C = mesh_.cellCentres();
-    const pointField& points = mesh_.points();
-    const bool overlap = holeCells_ == holeCellsType::overlap;
 
     cellTypes_.setSize(mesh_.nCells());
     cellTypes_ = CALCULATED;
@@ -322,44 +312,16 @@ void Foam::swimOversetStencil::cutHoles
             continue;
         }
         const closedSurfaceInside& surf = surfaces[bodyZone];
-
-        // A cell that overlaps the body has its centre within one cell
-        // length of the body's box
-        boundBox near(surf.bounds());
-        if (overlap)
-        {
-            near.inflate(0.5);
-        }
         forAll(C, celli)
         {
-            if (zoneID[celli] == bodyZone || !near.contains(C[celli]))
-            {
-                continue;
-            }
-            if (surf.bounds().contains(C[celli]) && surf.inside(C[celli]))
+            if
+            (
+                zoneID[celli] != bodyZone
+             && surf.bounds().contains(C[celli])
+             && surf.inside(C[celli])
+            )
             {
                 cellTypes_[celli] = HOLE;
-                continue;
-            }
-            if (!overlap)
-            {
-                continue;
-            }
-            const scalar h = cellLength(celli);
-            boundBox cellNear(surf.bounds());
-            cellNear.min() -= vector::uniform(h);
-            cellNear.max() += vector::uniform(h);
-            if (!cellNear.contains(C[celli]))
-            {
-                continue;
-            }
-            for (const label pointi : mesh_.cellPoints()[celli])
-            {
-                if (surf.inside(points[pointi]))
-                {
-                    cellTypes_[celli] = HOLE;
-                    break;
-                }
             }
         }
     }
@@ -1155,13 +1117,6 @@ Foam::swimOversetStencil::swimOversetStencil
     holeCuttingPatchNames_
     (
         dict.getOrDefault<wordRes>("holeCuttingPatches", wordRes())
-    ),
-    holeCells_
-    (
-        holeCellsTypeNames.getOrDefault
-        (
-            "holeCells", dict, holeCellsType::overlap
-        )
     ),
     stopOnOrphans_(dict.getOrDefault<bool>("stopOnOrphans", true)),
     tracking_(dict.getOrDefault<bool>("tracking", true)),

@@ -54,12 +54,6 @@ Usage
         nLayers         1;      // acceptor layers round holes and along
                                 // overset patches (1 is what v1912's
                                 // implicit overset discretisation needs)
-        holeCells       overlap; // centre: cells whose centre lies inside a
-                                // body; overlap: also those with a point
-                                // inside it (fewer cells switch between
-                                // hole and acceptor at the wall as the body
-                                // moves: less force noise; needs the block
-                                // to reach two cells beyond the body)
         holeCuttingPatches ();  // patches (names or regexes) that cut holes;
                                 // empty: every wall patch that encloses a
                                 // body (fluid outside it)
@@ -94,7 +88,6 @@ SourceFiles
 #include "wordRes.H"
 #include "Map.H"
 #include "globalIndex.H"
-#include "Enum.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -106,15 +99,6 @@ class swimOversetStencil
     public cellCellStencil
 {
 public:
-
-    //- Which cells of the other zones a body makes holes
-    enum class holeCellsType
-    {
-        centre,     //!< those whose centre lies inside the body
-        overlap     //!< also those with a point inside it
-    };
-
-    static const Enum<holeCellsType> holeCellsTypeNames;
 
     //- Processor time of the parts of the last update [s]
     struct timing
@@ -137,7 +121,6 @@ private:
 
             label nLayers_;
             wordRes holeCuttingPatchNames_;
-            holeCellsType holeCells_;
             bool stopOnOrphans_;
             bool tracking_;
             bool checkTracking_;
