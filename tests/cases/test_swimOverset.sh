@@ -107,6 +107,7 @@ PY
 pass "converged solvers: serial and 2-rank forces agree to 1e-5"
 
 # Restart from 0.05: the stencil at 0.06 as in the uninterrupted run
+rm -rf "$WORK/swimOverset.0.06"
 cp -r postProcessing/swimOverset/0.06 "$WORK/swimOverset.0.06"
 rm -rf 0.06 0.07 0.08 0.09 0.1 postProcessing/swimOverset/0.06
 foamDictionary system/controlDict -entry endTime -set 0.06 > /dev/null

@@ -33,6 +33,9 @@ mkdir -p block2/system block2/constant
 cp system/controlDict system/fvSchemes system/fvSolution block2/system/
 LOGSUFFIX=.block2 run swimFoilCGrid --output block2/constant/polyMesh
 run transformPoints -case block2 -translate '(0.4 0.2 0)'
+# Its wall gets a name of its own: swimmerMotion moves block 1's foil only
+sed -i 's/^\( *\)foil$/\1foil2/' block2/constant/polyMesh/boundary
+grep -q '^ *foil2$' block2/constant/polyMesh/boundary || fail "block 2's foil patch not renamed"
 LOGSUFFIX=.block2 run mergeMeshes . block2 -overwrite
 rm -rf block2 constant/polyMesh/sets
 nCells=$(sed -n 's/.*nCells: *\([0-9]*\).*/\1/p' constant/polyMesh/owner | head -1)
@@ -82,10 +85,11 @@ C = foamio.read_vector_list("0.02/C")
 X = foamio.read_vector_list("0.02/polyMesh/points")
 faces = stencilio.read_faces("constant/polyMesh/faces")
 owner = stencilio.read_label_list("constant/polyMesh/owner")
-start, n = stencilio.patch_range("constant/polyMesh/boundary", "foil")
 expected = np.zeros(len(C), bool)
-for body in (1, 2):
-    ids = [i for i in range(start, start + n) if zone[owner[i]] == body]
+for body, patch in ((1, "foil"), (2, "foil2")):
+    start, n = stencilio.patch_range("constant/polyMesh/boundary", patch)
+    ids = list(range(start, start + n))
+    assert all(zone[owner[i]] == body for i in ids)
     inside = stencilio.inside_outline(C, X, faces, ids) & (zone != body)
     expected |= inside
     print(f"foil of zone {body}: {len(ids)} wall faces, cells of other zones inside: "
