@@ -36,6 +36,8 @@ run transformPoints -case block2 -translate '(0.4 0.2 0)'
 # Its wall gets a name of its own: swimmerMotion moves block 1's foil only
 sed -i 's/^\( *\)foil$/\1foil2/' block2/constant/polyMesh/boundary
 grep -q '^ *foil2$' block2/constant/polyMesh/boundary || fail "block 2's foil patch not renamed"
+# ... and the fields' foil conditions serve both walls (decomposePar reads them)
+sed -i 's/^\( *\)foil$/\1"foil.*"/' 0.orig/*
 LOGSUFFIX=.block2 run mergeMeshes . block2 -overwrite
 rm -rf block2 constant/polyMesh/sets
 nCells=$(sed -n 's/.*nCells: *\([0-9]*\).*/\1/p' constant/polyMesh/owner | head -1)

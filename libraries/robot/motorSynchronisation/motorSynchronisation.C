@@ -9,6 +9,7 @@
 #include "Random.H"
 #include "DynamicList.H"
 
+#include "cvodeFlagCheck.H"
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -89,18 +90,6 @@ int rhs(sunrealtype t, N_Vector y, N_Vector yDot, void* data)
 }
 
 
-void checkFlag(const int flag, const char* call)
-{
-    if (flag < 0)
-    {
-        char* name = CVodeGetReturnFlagName(flag);
-        const std::string flagName(name ? name : "unknown");
-        std::free(name);
-        FatalErrorInFunction
-            << "CVODE: " << call << " failed with " << flagName.c_str()
-            << " (" << flag << ')' << exit(FatalError);
-    }
-}
 
 
 //- Owner of the CVODE objects (freed whatever step fails)
@@ -384,7 +373,7 @@ Foam::List<Foam::motorSynchronisation::sample>
 Foam::motorSynchronisation::solve(const scalar relTol) const
 {
     cvodeObjects cv;
-    checkFlag(SUNContext_Create(nullptr, &cv.context), "SUNContext_Create");
+    Foam::cvodeFlagCheck(SUNContext_Create(nullptr, &cv.context), "SUNContext_Create");
     cv.state = N_VNew_Serial(nStates, cv.context);
     const List<scalar> y0(initialState());
     forAll(y0, i)
@@ -393,9 +382,9 @@ Foam::motorSynchronisation::solve(const scalar relTol) const
     }
 
     cv.memory = CVodeCreate(CV_BDF, cv.context);
-    checkFlag(CVodeInit(cv.memory, rhs, 0, cv.state), "CVodeInit");
+    Foam::cvodeFlagCheck(CVodeInit(cv.memory, rhs, 0, cv.state), "CVodeInit");
     // Angles of order 1e2 rad after a run: absolute tolerance to match
-    checkFlag(CVodeSStolerances(cv.memory, relTol, 1e-3*relTol), "CVodeSStolerances");
+    Foam::cvodeFlagCheck(CVodeSStolerances(cv.memory, relTol, 1e-3*relTol), "CVodeSStolerances");
     checkFlag
     (
         CVodeSetUserData
@@ -404,9 +393,9 @@ Foam::motorSynchronisation::solve(const scalar relTol) const
         ),
         "CVodeSetUserData"
     );
-    checkFlag(CVodeSetMaxNumSteps(cv.memory, 1000000), "CVodeSetMaxNumSteps");
+    Foam::cvodeFlagCheck(CVodeSetMaxNumSteps(cv.memory, 1000000), "CVodeSetMaxNumSteps");
     // Do not step over the disturbance
-    checkFlag(CVodeSetMaxStep(cv.memory, 0.5*writeInterval_), "CVodeSetMaxStep");
+    Foam::cvodeFlagCheck(CVodeSetMaxStep(cv.memory, 0.5*writeInterval_), "CVodeSetMaxStep");
     cv.matrix = SUNDenseMatrix(nStates, nStates, cv.context);
     cv.solver = SUNLinSol_Dense(cv.state, cv.matrix, cv.context);
     checkFlag
@@ -437,7 +426,7 @@ Foam::motorSynchronisation::solve(const scalar relTol) const
     {
         const scalar tOut = min(k*writeInterval_, endTime_);
         sunrealtype t = 0;
-        checkFlag(CVode(cv.memory, tOut, cv.state, &t, CV_NORMAL), "CVode");
+        Foam::cvodeFlagCheck(CVode(cv.memory, tOut, cv.state, &t, CV_NORMAL), "CVode");
         history.append(sampleOf(t, cv.state));
     }
 

@@ -8,6 +8,7 @@
 #include "kinematicsInput.H"
 #include "DynamicList.H"
 
+#include "cvodeFlagCheck.H"
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
@@ -55,18 +56,6 @@ int approachRoots(sunrealtype, N_Vector y, sunrealtype* g, void* userData)
 }
 
 
-void checkFlag(const int flag, const char* call)
-{
-    if (flag < 0)
-    {
-        char* name = CVodeGetReturnFlagName(flag);
-        const std::string flagName(name ? name : "unknown");
-        std::free(name);
-        FatalErrorInFunction
-            << "CVODE: " << call << " failed with " << flagName.c_str()
-            << " (" << flag << ')' << Foam::exit(Foam::FatalError);
-    }
-}
 
 
 void checkCreated(const void* object, const char* call)
@@ -120,7 +109,7 @@ public:
         Foam::List<int>& rootDirections
     )
     {
-        checkFlag(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
+        Foam::cvodeFlagCheck(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
 
         state_ = N_VNew_Serial(2, context_);
         absTol_ = N_VNew_Serial(2, context_);
@@ -133,13 +122,13 @@ public:
 
         memory_ = CVodeCreate(CV_BDF, context_);
         checkCreated(memory_, "CVodeCreate");
-        checkFlag(CVodeInit(memory_, surgeRhs, 0, state_), "CVodeInit");
+        Foam::cvodeFlagCheck(CVodeInit(memory_, surgeRhs, 0, state_), "CVodeInit");
         checkFlag
         (
             CVodeSVtolerances(memory_, relTol, absTol_), "CVodeSVtolerances"
         );
-        checkFlag(CVodeSetUserData(memory_, &eqns), "CVodeSetUserData");
-        checkFlag(CVodeSetMaxNumSteps(memory_, 1000000), "CVodeSetMaxNumSteps");
+        Foam::cvodeFlagCheck(CVodeSetUserData(memory_, &eqns), "CVodeSetUserData");
+        Foam::cvodeFlagCheck(CVodeSetMaxNumSteps(memory_, 1000000), "CVodeSetMaxNumSteps");
 
         matrix_ = SUNDenseMatrix(2, 2, context_);
         checkCreated(matrix_, "SUNDenseMatrix");
@@ -171,7 +160,7 @@ public:
     bool advance(const scalar tOut, scalar& t, Foam::List<int>& rootsFound)
     {
         const int flag = CVode(memory_, tOut, state_, &t, CV_NORMAL);
-        checkFlag(flag, "CVode");
+        Foam::cvodeFlagCheck(flag, "CVode");
         if (flag == CV_ROOT_RETURN)
         {
             checkFlag
@@ -196,7 +185,7 @@ public:
     Foam::label steps() const
     {
         long int n = 0;
-        checkFlag(CVodeGetNumSteps(memory_, &n), "CVodeGetNumSteps");
+        Foam::cvodeFlagCheck(CVodeGetNumSteps(memory_, &n), "CVodeGetNumSteps");
         return n;
     }
 };
