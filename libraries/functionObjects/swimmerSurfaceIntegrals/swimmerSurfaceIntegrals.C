@@ -91,31 +91,6 @@ Foam::labelList Foam::swimmerSurfaceIntegrals::groupedPatches
 }
 
 
-Foam::dictionary Foam::swimmerSurfaceIntegrals::forcesCoeffs
-(
-    const fvMesh& mesh,
-    const dictionary& dict
-) const
-{
-    wordList names(patches_.size());
-    forAll(patches_, i)
-    {
-        names[i] = mesh.boundaryMesh()[patches_[i]].name();
-    }
-
-    dictionary coeffs;
-    coeffs.add("bodyPatches", names);
-    for (const word key : {"rho", "p", "U"})
-    {
-        if (dict.found(key))
-        {
-            coeffs.add(key, dict.get<word>(key));
-        }
-    }
-    return coeffs;
-}
-
-
 Foam::pointField Foam::swimmerSurfaceIntegrals::referenceFaceCentres
 (
     const fvMesh& mesh,
@@ -161,7 +136,7 @@ Foam::swimmerSurfaceIntegrals::swimmerSurfaceIntegrals
     finPatches_(patchIDs(mesh, dict, "finPatches")),
     bodyPatches_(patchIDs(mesh, dict, "bodyPatches")),
     patches_(groupedPatches(mesh, dict)),
-    forces_(mesh, forcesCoeffs(mesh, dict), rhoInf),
+    forces_(mesh, swimForces::coeffs(mesh, patches_, dict), rhoInf),
     faceCentres0_(referenceFaceCentres(mesh, motion.points0())),
     pressure_(),
     viscous_(),

@@ -128,25 +128,9 @@ private:
 
     // Private Member Functions
 
-        //- The patches matching the optional wordRes entry 'key'
-        //  (FatalIOError for a name matching none)
-        static labelList patchIDs
-        (
-            const fvMesh& mesh,
-            const dictionary& dict,
-            const word& key
-        );
-
         //- Fin patches then body patches, checking that the groups are
         //  disjoint and not both empty
         labelList groupedPatches
-        (
-            const fvMesh& mesh,
-            const dictionary& dict
-        ) const;
-
-        //- swimForces' dictionary for the patches of both groups
-        dictionary forcesCoeffs
         (
             const fvMesh& mesh,
             const dictionary& dict
@@ -176,6 +160,15 @@ public:
 
 
     // Member Functions
+
+        //- The patches matching the optional wordRes entry 'key'
+        //  (FatalIOError for a name matching none)
+        static labelList patchIDs
+        (
+            const fvMesh& mesh,
+            const dictionary& dict,
+            const word& key
+        );
 
         const labelList& finPatches() const
         {

@@ -177,25 +177,6 @@ vector tidy(const vector& v)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-const Foam::swimmerMotion&
-Foam::functionObjects::swimmingPerformance::lookupMotion(const fvMesh& mesh)
-{
-    const HashTable<const swimmerMotion*> motions
-    (
-        mesh.lookupClass<swimmerMotion>()
-    );
-    if (motions.size() != 1)
-    {
-        FatalErrorInFunction
-            << typeName << " needs the mesh to be moved by one "
-            << swimmerMotion::typeName << " motion solver (constant/"
-            << "dynamicMeshDict), found " << motions.size()
-            << exit(FatalError);
-    }
-    return *motions.cbegin().val();
-}
-
-
 Foam::vector Foam::functionObjects::swimmingPerformance::readLateral
 (
     const dictionary& dict
@@ -796,7 +777,7 @@ Foam::functionObjects::swimmingPerformance::swimmingPerformance
 :
     fvMeshFunctionObject(name, runTime, dict),
     writeFile(mesh_, name, typeName, dict),
-    motion_(lookupMotion(mesh_)),
+    motion_(swimmerMotion::lookup(mesh_, typeName)),
     direction_(motion_.body().direction()),
     lateral_(readLateral(dict)),
     rhoInf_(kinematicsInput::read(dict, "rhoInf", kinematicsInput::positive())),

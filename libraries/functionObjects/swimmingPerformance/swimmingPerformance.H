@@ -242,9 +242,6 @@ private:
 
     // Private Member Functions
 
-        //- The swimmerMotion of the mesh (FatalError if none)
-        static const swimmerMotion& lookupMotion(const fvMesh& mesh);
-
         //- Unit lateral direction: 'lateralDirection' or the kinematics'
         vector readLateral(const dictionary& dict) const;
 

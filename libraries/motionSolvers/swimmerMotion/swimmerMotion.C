@@ -268,6 +268,27 @@ Foam::swimmerMotion::swimmerMotion
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+const Foam::swimmerMotion& Foam::swimmerMotion::lookup
+(
+    const polyMesh& mesh,
+    const word& user
+)
+{
+    const HashTable<const swimmerMotion*> motions
+    (
+        mesh.lookupClass<swimmerMotion>()
+    );
+    if (motions.size() != 1)
+    {
+        FatalErrorInFunction
+            << user << " needs the mesh to be moved by one " << typeName
+            << " motion solver (constant/dynamicMeshDict), found "
+            << motions.size() << exit(FatalError);
+    }
+    return *motions.cbegin().val();
+}
+
+
 Foam::tmp<Foam::pointField> Foam::swimmerMotion::placePoints(const scalar t) const
 {
     const pointField& X = zonePoints0_;

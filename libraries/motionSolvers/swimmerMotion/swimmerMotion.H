@@ -207,6 +207,14 @@ public:
 
     // Member Functions
 
+        //- The one swimmerMotion moving the mesh, for the function object
+        //  or utility 'user' (FatalError if there is none or several)
+        static const swimmerMotion& lookup
+        (
+            const polyMesh& mesh,
+            const word& user
+        );
+
         const swimmerKinematics& kinematics() const
         {
             return *kinematics_;

@@ -43,6 +43,32 @@ Foam::swimForces::swimForces
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+Foam::dictionary Foam::swimForces::coeffs
+(
+    const fvMesh& mesh,
+    const labelUList& patchIDs,
+    const dictionary& dict
+)
+{
+    wordList names(patchIDs.size());
+    forAll(patchIDs, i)
+    {
+        names[i] = mesh.boundaryMesh()[patchIDs[i]].name();
+    }
+
+    dictionary coeffs;
+    coeffs.add("bodyPatches", names);
+    for (const word key : {"rho", "p", "U"})
+    {
+        if (dict.found(key))
+        {
+            coeffs.add(key, dict.get<word>(key));
+        }
+    }
+    return coeffs;
+}
+
+
 void Foam::swimForces::update()
 {
     calcForcesMoment();

@@ -71,6 +71,15 @@ public:
 
     // Member Functions
 
+        //- The coefficients (as from swimmerMotionCoeffs) for the given
+        //  patches, with the optional rho, p and U entries of dict
+        static dictionary coeffs
+        (
+            const fvMesh& mesh,
+            const labelUList& patchIDs,
+            const dictionary& dict
+        );
+
         //- Integrate the forces of the current fields
         void update();
 

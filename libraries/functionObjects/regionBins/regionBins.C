@@ -1,0 +1,90 @@
+/*---------------------------------------------------------------------------*\
+  swimFoam: bio-inspired swimmer simulation on OpenFOAM
+  Copyright (C) 2026 swimFoam developers
+  License: GPL-3.0-or-later (see LICENSE)
+\*---------------------------------------------------------------------------*/
+
+#include "regionBins.H"
+#include "kinematicsInput.H"
+#include "Pair.H"
+#include "PstreamReduceOps.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::regionBins::regionBins
+(
+    const dictionary& dict,
+    const scalarField& coordinates
+)
+:
+    n_(kinematicsInput::readCount(dict, "bins", 1)),
+    min_(GREAT),
+    max_(-GREAT)
+{
+    if (dict.found("range"))
+    {
+        const Pair<scalar> r(dict.get<Pair<scalar>>("range"));
+        min_ = r.first();
+        max_ = r.second();
+        if (!(min_ < max_))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Keyword 'range' in dictionary " << dict.name() << " is ("
+                << min_ << ' ' << max_ << "); give (min max) with min < max"
+                << exit(FatalIOError);
+        }
+        return;
+    }
+
+    if (coordinates.size())
+    {
+        min_ = Foam::min(coordinates);
+        max_ = Foam::max(coordinates);
+    }
+    reduce(min_, minOp<scalar>());
+    reduce(max_, maxOp<scalar>());
+
+    if (max_ < min_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Dictionary " << dict.name() << ": no face to bin (the"
+            << " patches are empty)" << exit(FatalIOError);
+    }
+    // A flat extent (a 2D mesh's empty direction) has a single bin
+    if (n_ > 1 && !(min_ < max_))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'bins' in dictionary " << dict.name() << " is " << n_
+            << " but the patches' coordinate along this axis is constant ("
+            << min_ << "): use bins 1, or give 'range'"
+            << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::regionBins::lower(const label i) const
+{
+    return min_ + (max_ - min_)*i/n_;
+}
+
+
+Foam::scalar Foam::regionBins::upper(const label i) const
+{
+    return i == n_ - 1 ? max_ : lower(i + 1);
+}
+
+
+Foam::label Foam::regionBins::index(const scalar s) const
+{
+    if (n_ == 1 || s <= min_)
+    {
+        return 0;
+    }
+    const label i = label(std::floor(n_*(s - min_)/(max_ - min_)));
+    return Foam::min(i, n_ - 1);
+}
+
+
+// ************************************************************************* //

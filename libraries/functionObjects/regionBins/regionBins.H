@@ -1,0 +1,87 @@
+/*---------------------------------------------------------------------------*\
+  swimFoam: bio-inspired swimmer simulation on OpenFOAM
+  Copyright (C) 2026 swimFoam developers
+  License: GPL-3.0-or-later (see LICENSE)
+
+Class
+    Foam::regionBins
+
+Description
+    Equal bins of one body-frame coordinate over an interval [min, max]:
+    the chordwise or spanwise division of finRegionLoads. A coordinate below
+    min falls into the first bin, one above max into the last, so that every
+    face belongs to exactly one bin and the bins' loads add up to the total.
+
+    Without 'range' the interval is the extent of the given coordinates over
+    all processors (the same for every decomposition).
+
+Usage
+    A sub-dictionary of the function object, e.g.
+    \verbatim
+    chordwise
+    {
+        bins        3;              // >= 1, required
+        range       (0 0.45);       // [m], min < max; optional, default
+                                    // the patches' extent
+    }
+    \endverbatim
+
+SourceFiles
+    regionBins.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef regionBins_H
+#define regionBins_H
+
+#include "dictionary.H"
+#include "scalarField.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class regionBins
+{
+    // Private data
+
+        label n_;
+        scalar min_;
+        scalar max_;
+
+
+public:
+
+    // Constructors
+
+        //- From the sub-dictionary and the coordinates to be binned (this
+        //  processor's; the default range is reduced over all processors)
+        regionBins(const dictionary& dict, const scalarField& coordinates);
+
+
+    // Member Functions
+
+        label size() const
+        {
+            return n_;
+        }
+
+        //- Lower and upper end of bin i
+        scalar lower(const label i) const;
+        scalar upper(const label i) const;
+
+        //- The bin of coordinate s (clamped to the first and last bin)
+        label index(const scalar s) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
