@@ -178,7 +178,7 @@ void Foam::functionObjects::finRegionLoads::writeFileHeader()
     OFstream& os = file();
     os.width(0);
     os  << "# " << type() << ' ' << name() << ": loads on regions of the"
-        << " patches " << names << " in body-frame components (xi, eta,"
+        << " patches " << flatOutput(names) << " in body-frame components (xi, eta,"
         << " zeta), rho = " << rhoInf_ << " kg/m^3" << nl
         << "# regions c<i>s<j>: chordwise bin i along " << axisNames[axes[0]]
         << " (" << chordwise_->size() << " bins), spanwise bin j along "

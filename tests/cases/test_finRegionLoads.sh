@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# finRegionLoads on the tethered undulating foil (2D overset, stock
+# overPimpleDyMFoam + swimmerMotion) for a few fixed steps: the foil split
+# into 4 chordwise x 2 spanwise (upper/lower) regions; the regions' pressure
+# and viscous forces and moments add up to the patch totals of OpenFOAM's
+# forces function object on the same patch and moment point (the integration
+# swimForces wraps) to round-off; 2 ranks give the same region loads to the
+# overset tolerance of test_undulatingFoil; bad input names the keyword.
+. "$(dirname "$0")/lib/common.sh"
+tutorial="$SWIM_TOP/tutorials/tethered/undulatingFoil2D"
+
+regions="{ type finRegionLoads; libs (swimFunctionObjects); patches (foil);
+  rhoInf 1; momentPoint (0.25 0 0); chordwise { bins 4; } spanwise { bins 2; } }"
+
+# checkSums : in the current case, the regions' loads add up to the forces
+# function object's pressure and viscous totals (force.dat, moment.dat)
+checkSums() {
+    "$SWIMFOAM_PYTHON" - <<'PY' || fail "$PWD: region loads do not add up to the forces function object's totals"
+import numpy as np, swimfoam
+r = swimfoam.read_table("postProcessing/regions/0/regionLoads.dat")
+f = swimfoam.read_table("postProcessing/forces/0/force.dat")
+m = swimfoam.read_table("postProcessing/forces/0/moment.dat")
+regions = sorted({n.split("_")[0] for n in r.names if n != "time"})
+assert len(regions) == 8 and r.rows() == 10, (regions, r.rows())
+assert np.array_equal(r["time"], f["Time"])
+# every region holds faces (the header counts them)
+counts = [int(l.split(",")[-1].split()[0]) for l in r.header if l.startswith("region ")]
+assert len(counts) == 8 and min(counts) > 0, counts
+worst = 0
+for part, table, ref in (("Fp", f, "pressure"), ("Fv", f, "viscous"),
+                         ("Mp", m, "pressure"), ("Mv", m, "viscous")):
+    total = table.array(*(f"{ref}_{c}" for c in "xyz"))
+    regionSum = sum(r.array(*(f"{g}_{part}_{c}" for c in ("xi", "eta", "zeta")))
+                    for g in regions)
+    err = np.abs(regionSum - total).max()/np.abs(total).max()
+    print(f"{part}: sum over the 8 regions vs forces' {ref} total: relative difference {err:.1e}"
+          f" (last step total {total[-1]})")
+    worst = max(worst, err)
+    # not one region carrying it all: each region's share of the last step
+    share = [np.linalg.norm(r.array(*(f"{g}_{part}_{c}" for c in ("xi", "eta", "zeta")))[-1])
+             for g in regions]
+    assert max(share) < 0.9*sum(share), (part, share)
+assert worst < 1e-12, worst
+PY
+}
+
+freshCase "$tutorial" finRegionLoads
+./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
+setControl "adjustTimeStep no" "deltaT 0.002" "endTime 0.02" "writeControl timeStep" \
+           "writeInterval 100" "writePrecision 17" "functions/regions $regions"
+rm -rf "$WORK/finRegionLoadsParallel"
+cp -r . "$WORK/finRegionLoadsParallel"
+run overPimpleDyMFoam
+
+checkSums
+pass "the regions' forces and moments add up to the patch totals"
+
+cd "$WORK/finRegionLoadsParallel"
+runDecomposed overPimpleDyMFoam
+checkSums
+pass "2 ranks: the regions add up to the totals"
+"$SWIMFOAM_PYTHON" - <<PY || fail "decomposed region loads differ from serial"
+import numpy as np, swimfoam
+s = swimfoam.read_table("$WORK/finRegionLoads/postProcessing/regions/0/regionLoads.dat")
+p = swimfoam.read_table("postProcessing/regions/0/regionLoads.dat")
+assert s.names == p.names and s.rows() == p.rows()
+assert [l for l in s.header if l.startswith("region ")] == \
+       [l for l in p.header if l.startswith("region ")], "different regions"
+worst = {}
+for part in ("Fp", "Fv", "Mp", "Mv"):
+    cols = [n for n in s.names if f"_{part}_" in n]
+    a, b = s.array(*cols)[-1], p.array(*cols)[-1]
+    worst[part] = np.abs(a - b).max()/np.abs(a).max()
+print("serial vs 2 ranks, last step: largest region difference relative to the largest region load:",
+      ", ".join(f"{k} {v:.1e}" for k, v in worst.items()))
+# as test_undulatingFoil (last step of 10, 2e-3): the impulsive start's
+# pressure differs between decompositions in the first steps (the linear
+# solvers' tolerances), the regions themselves are the same
+assert max(worst.values()) < 2e-3
+PY
+pass "2 ranks: same regions, matching region loads"
+
+
+# Bad input stops the run with a message naming the keyword
+cd "$WORK/finRegionLoads"
+setControl "endTime 0.002"
+badInput() {
+    local keyword=$1 entry=$2
+    setControl "functions/regions { type finRegionLoads; libs (swimFunctionObjects); $entry }"
+    rm -rf 0.002 postProcessing/regions
+    if overPimpleDyMFoam > log.bad 2>&1; then
+        fail "finRegionLoads accepted $entry"
+    fi
+    grep -q "Keyword '$keyword' in dictionary.*regions" log.bad \
+        || { tail -20 log.bad; fail "no error naming '$keyword' for $entry"; }
+}
+badInput bins "patches (foil); rhoInf 1; chordwise { bins 0; } spanwise { bins 2; }"
+badInput patches "patches (fin); rhoInf 1; chordwise { bins 1; } spanwise { bins 1; }"
+badInput axis "patches (foil); rhoInf 1; chordwise { bins 2; } spanwise { axis longitudinal; bins 2; }"
+pass "bins < 1, an unknown patch and a repeated axis are refused naming the keyword"
