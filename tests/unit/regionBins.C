@@ -69,3 +69,23 @@ TEST_CASE("regionBins: bad input names the keyword", "[regionBins][input]")
     });
     CHECK(flat.find("bins") != std::string::npos);
 }
+
+TEST_CASE("regionBins: 'outside exclude' leaves coordinates beyond the range out", "[regionBins]")
+{
+    const regionBins bins
+    (
+        swimTest::dict("bins 2; range (0.06 0.35); outside exclude;"), scalarField()
+    );
+    CHECK(bins.index(0.0) == -1);
+    CHECK(bins.index(-0.2) == -1);
+    CHECK(bins.index(0.36) == -1);
+    CHECK(bins.index(0.06) == 0);
+    CHECK(bins.index(0.35) == 1);
+    CHECK(bins.index(0.21) == 1);
+
+    const std::string bad = swimTest::fatalMessage([]
+    {
+        regionBins(swimTest::dict("bins 2; range (0 1); outside drop;"), scalarField());
+    });
+    CHECK(bad.find("outside") != std::string::npos);
+}

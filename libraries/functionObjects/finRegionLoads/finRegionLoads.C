@@ -131,12 +131,13 @@ void Foam::functionObjects::finRegionLoads::makeRegions
     chordwise_.reset(new regionBins(dict.subDict("chordwise"), s0));
     spanwise_.reset(new regionBins(dict.subDict("spanwise"), s1));
 
+    // -1: a face excluded by either division
     faceRegion_.resize(X.size());
     forAll(X, facei)
     {
-        faceRegion_[facei] =
-            spanwise_->index(s1[facei])*chordwise_->size()
-          + chordwise_->index(s0[facei]);
+        const label i = chordwise_->index(s0[facei]);
+        const label j = spanwise_->index(s1[facei]);
+        faceRegion_[facei] = (i < 0 || j < 0) ? -1 : j*chordwise_->size() + i;
     }
 }
 
@@ -158,7 +159,10 @@ void Foam::functionObjects::finRegionLoads::writeFileHeader()
     labelList nFaces(nRegions(), Zero);
     for (const label r : faceRegion_)
     {
-        ++nFaces[r];
+        if (r >= 0)
+        {
+            ++nFaces[r];
+        }
     }
     reduce(nFaces, sumOp<labelList>());
 
@@ -276,7 +280,12 @@ bool Foam::functionObjects::finRegionLoads::execute()
         const vectorField& fv = viscous_[i];
         forAll(fp, j)
         {
-            const label k = nParts*faceRegion_[facei++];
+            const label r = faceRegion_[facei++];
+            if (r < 0)
+            {
+                continue;
+            }
+            const label k = nParts*r;
             const vector arm(Cf[j] - P[0]);
             sums[k] += fp[j];
             sums[k + 1] += fv[j];

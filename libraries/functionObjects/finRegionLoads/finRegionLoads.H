@@ -21,7 +21,7 @@ Description
     (the motion solver's points0, mapped into the kinematics' body frame),
     so a region is the same piece of surface throughout the beat; faces
     beyond a bin range fall into the end bins, so the regions' loads add up
-    to the patches' total. The face forces are swimForces' (the same
+    to the patches' total (or, with 'outside exclude', into no region). The face forces are swimForces' (the same
     integration as the body's force), the moment arms the current face
     centres; the moment point is given in the reference placement and
     carried with the body. All sums are over all processors.
@@ -60,6 +60,7 @@ Usage
                 bins        3;              // >= 1
                 range       (0 0.45);       // [m] from the frame origin;
                                             // optional, default the extent
+                outside     clamp;          // clamp | exclude, optional
             }
             spanwise
             {

@@ -19,8 +19,18 @@ Foam::regionBins::regionBins
 :
     n_(kinematicsInput::readCount(dict, "bins", 1)),
     min_(GREAT),
-    max_(-GREAT)
+    max_(-GREAT),
+    exclude_(false)
 {
+    const word outside(dict.getOrDefault<word>("outside", "clamp"));
+    if (outside != "clamp" && outside != "exclude")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'outside' in dictionary " << dict.name() << " is '"
+            << outside << "'; valid: clamp, exclude" << exit(FatalIOError);
+    }
+    exclude_ = (outside == "exclude");
+
     if (dict.found("range"))
     {
         const Pair<scalar> r(dict.get<Pair<scalar>>("range"));
@@ -78,6 +88,10 @@ Foam::scalar Foam::regionBins::upper(const label i) const
 
 Foam::label Foam::regionBins::index(const scalar s) const
 {
+    if (exclude_ && (s < min_ || s > max_))
+    {
+        return -1;
+    }
     if (n_ == 1 || s <= min_)
     {
         return 0;

@@ -8,9 +8,11 @@ Class
 
 Description
     Equal bins of one body-frame coordinate over an interval [min, max]:
-    the chordwise or spanwise division of finRegionLoads. A coordinate below
-    min falls into the first bin, one above max into the last, so that every
-    face belongs to exactly one bin and the bins' loads add up to the total.
+    the chordwise or spanwise division of finRegionLoads. By default a
+    coordinate below min falls into the first bin, one above max into the
+    last, so that every face belongs to exactly one bin and the bins' loads
+    add up to the total; with 'outside exclude' such a coordinate is in no
+    bin (e.g. to take one fin of a single-patch body).
 
     Without 'range' the interval is the extent of the given coordinates over
     all processors (the same for every decomposition).
@@ -23,6 +25,8 @@ Usage
         bins        3;              // >= 1, required
         range       (0 0.45);       // [m], min < max; optional, default
                                     // the patches' extent
+        outside     clamp;          // clamp (into the end bins) | exclude;
+                                    // optional, default clamp
     }
     \endverbatim
 
@@ -50,6 +54,9 @@ class regionBins
         scalar min_;
         scalar max_;
 
+        //- Coordinates beyond [min, max] are in no bin
+        bool exclude_;
+
 
 public:
 
@@ -71,7 +78,8 @@ public:
         scalar lower(const label i) const;
         scalar upper(const label i) const;
 
-        //- The bin of coordinate s (clamped to the first and last bin)
+        //- The bin of coordinate s: beyond the range the first or last bin,
+        //  or -1 with 'outside exclude'
         label index(const scalar s) const;
 };
 
