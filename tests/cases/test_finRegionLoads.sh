@@ -12,28 +12,42 @@ tutorial="$SWIM_TOP/tutorials/tethered/undulatingFoil2D"
 regions="{ type finRegionLoads; libs (swimFunctionObjects); patches (foil);
   rhoInf 1; momentPoint (0.25 0 0); chordwise { bins 4; } spanwise { bins 2; } }"
 
-# checkSums : in the current case, the regions' loads add up to the forces
-# function object's pressure and viscous totals (force.dat, moment.dat)
+# checkSums NREGIONS NSTEPS : in the current case, the regions' loads
+# (postProcessing/regions) add up to the forces function object's pressure
+# and viscous totals (force.dat, moment.dat); moments about the same point,
+# carried by the body's surge when it moves
 checkSums() {
-    "$SWIMFOAM_PYTHON" - <<'PY' || fail "$PWD: region loads do not add up to the forces function object's totals"
-import numpy as np, swimfoam
+    "$SWIMFOAM_PYTHON" - "$1" "$2" <<'PY' || fail "$PWD: region loads do not add up to the forces function object's totals"
+import re, sys, numpy as np, swimfoam
+nRegions, nSteps = int(sys.argv[1]), int(sys.argv[2])
 r = swimfoam.read_table("postProcessing/regions/0/regionLoads.dat")
 f = swimfoam.read_table("postProcessing/forces/0/force.dat")
 m = swimfoam.read_table("postProcessing/forces/0/moment.dat")
 regions = sorted({n.split("_")[0] for n in r.names if n != "time"})
-assert len(regions) == 8 and r.rows() == 10, (regions, r.rows())
+assert len(regions) == nRegions and r.rows() == nSteps, (regions, r.rows())
 assert np.array_equal(r["time"], f["Time"])
 # every region holds faces (the header counts them)
 counts = [int(l.split(",")[-1].split()[0]) for l in r.header if l.startswith("region ")]
-assert len(counts) == 8 and min(counts) > 0, counts
+assert len(counts) == nRegions and min(counts) > 0, counts
+# the moment point's displacement with the body: its position x along the
+# swimming direction (swimmingPerformance, same times), zero when tethered
+b = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
+e = np.array([float(v) for v in
+              re.search(r"direction \(([^)]*)\)", b.header[0]).group(1).split()])
+perf = swimfoam.read_table("postProcessing/swimPerf/0/swimmingPerformance.dat")
+x = dict(zip(perf["time"], perf["x"]))
+shift = np.array([x[t]*e for t in r["time"]])
 worst = 0
 for part, table, ref in (("Fp", f, "pressure"), ("Fv", f, "viscous"),
                          ("Mp", m, "pressure"), ("Mv", m, "viscous")):
     total = table.array(*(f"{ref}_{c}" for c in "xyz"))
+    if part[0] == "M":
+        # M about P = M about the forces' CofR - (P - CofR) x F
+        total = total - np.cross(shift, f.array(*(f"{ref}_{c}" for c in "xyz")))
     regionSum = sum(r.array(*(f"{g}_{part}_{c}" for c in ("xi", "eta", "zeta")))
                     for g in regions)
     err = np.abs(regionSum - total).max()/np.abs(total).max()
-    print(f"{part}: sum over the 8 regions vs forces' {ref} total: relative difference {err:.1e}"
+    print(f"{part}: sum over the {nRegions} regions vs forces' {ref} total: relative difference {err:.1e}"
           f" (last step total {total[-1]})")
     worst = max(worst, err)
     # not one region carrying it all: each region's share of the last step
@@ -52,12 +66,12 @@ rm -rf "$WORK/finRegionLoadsParallel"
 cp -r . "$WORK/finRegionLoadsParallel"
 run overPimpleDyMFoam
 
-checkSums
+checkSums 8 10
 pass "the regions' forces and moments add up to the patch totals"
 
 cd "$WORK/finRegionLoadsParallel"
 runDecomposed overPimpleDyMFoam
-checkSums
+checkSums 8 10
 pass "2 ranks: the regions add up to the totals"
 "$SWIMFOAM_PYTHON" - <<PY || fail "decomposed region loads differ from serial"
 import numpy as np, swimfoam
@@ -98,3 +112,45 @@ badInput bins "patches (foil); rhoInf 1; chordwise { bins 0; } spanwise { bins 2
 badInput patches "patches (fin); rhoInf 1; chordwise { bins 1; } spanwise { bins 1; }"
 badInput axis "patches (foil); rhoInf 1; chordwise { bins 2; } spanwise { axis longitudinal; bins 2; }"
 pass "bins < 1, an unknown patch and a repeated axis are refused naming the keyword"
+
+# 3D: the cownose ray (one patch, surge body) for 3 steps with the
+# tutorial's right-fin regions, a 3 x 3 division of the whole ray, the left
+# fin's mirror of the right fin's regions and OpenFOAM's forces: the whole
+# ray's regions add up to the totals; the forward gait is mirror-symmetric,
+# so each left-fin region carries the vertical force of its right-fin image
+freshCase "$SWIM_TOP/tutorials/selfPropelled/cownoseRay" finRegionLoadsRay
+./Allclean > /dev/null
+./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "ray mesh generation"; }
+setControl "adjustTimeStep no" "deltaT 0.01" "endTime 0.03" "writeControl timeStep" \
+    "writeInterval 100" "writePrecision 17" \
+    "functions/regions { type finRegionLoads; libs (swimFunctionObjects); patches (ray);
+       rhoInf 1000; chordwise { bins 3; } spanwise { bins 3; } }" \
+    "functions/leftFin { type finRegionLoads; libs (swimFunctionObjects); patches (ray);
+       rhoInf 1000; chordwise { bins 3; range (0 0.45); outside exclude; }
+       spanwise { bins 2; range (-0.35 -0.06); outside exclude; } }" \
+    "functions/forces { type forces; libs (forces); patches (ray); rho rhoInf;
+       rhoInf 1000; CofR (0 0 0); }"
+# (the tutorial's start-up ramp: at 3 % of the amplitude by the last step;
+# with a 0.05 s ramp, at 90 %, the mirror images differ by 2e-2)
+run "$(foamDictionary -entry application -value system/controlDict)"
+checkSums 9 3
+"$SWIMFOAM_PYTHON" - <<'PY' || fail "left and right fin regions not mirror images"
+import numpy as np, swimfoam
+right = swimfoam.read_table("postProcessing/finRegions/0/regionLoads.dat")
+left = swimfoam.read_table("postProcessing/leftFin/0/regionLoads.dat")
+def counts(t):
+    return [int(l.split(",")[-1].split()[0]) for l in t.header if l.startswith("region ")]
+# left spanwise bin 1 (-0.205, -0.06) mirrors right bin 0 (0.06, 0.205)
+mirror = {f"c{i}s{j}": f"c{i}s{1 - j}" for i in range(3) for j in range(2)}
+cr, cl = counts(right), counts(left)
+print("faces per right-fin region", cr, "left", cl)
+assert sum(cr) > 0 and sorted(cr) == sorted(cl)
+total = max(abs(right[f"{g}_Fp_zeta"][-1]) for g in mirror)
+worst = max(abs(right[f"{g}_Fp_zeta"][-1] - left[f"{mirror[g]}_Fp_zeta"][-1])
+            for g in mirror)/total
+print(f"vertical pressure force, right vs mirrored left regions: largest difference "
+      f"{worst:.1e} of the largest region's")
+# the mesh is not exactly symmetric (snappyHexMesh): measured 5e-4
+assert worst < 1e-2
+PY
+pass "3D ray: the regions add up to the totals; the fins' regions mirror each other"
