@@ -154,3 +154,17 @@ print(f"vertical pressure force, right vs mirrored left regions: largest differe
 assert worst < 1e-2
 PY
 pass "3D ray: the regions add up to the totals; the fins' regions mirror each other"
+
+# swimPlotRegionLoads (tutorials/robot/cownoseRayRobot) reports the extremes
+# of the file it plots
+run swimPlotRegionLoads --name finRegions --output regionLoads.png
+"$SWIMFOAM_PYTHON" - <<'PY' || fail "swimPlotRegionLoads' extremes differ from the file's"
+import re, numpy as np, swimfoam
+r = swimfoam.read_table("postProcessing/finRegions/0/regionLoads.dat")
+line = [l for l in open("log.swimPlotRegionLoads") if l.startswith("c1s0:")][0]
+lo, hi = map(float, re.search(r"F_zeta in \[(\S+), (\S+)\]", line).groups())
+Fz = r["c1s0_Fp_zeta"] + r["c1s0_Fv_zeta"]
+assert abs(lo - Fz.min()) <= 1e-3*abs(Fz).max() and abs(hi - Fz.max()) <= 1e-3*abs(Fz).max(), (line, Fz)
+PY
+[ -s regionLoads.png ] || fail "no regionLoads.png"
+pass "swimPlotRegionLoads: plot written, extremes those of the file"
