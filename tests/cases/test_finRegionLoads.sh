@@ -4,8 +4,11 @@
 # into 4 chordwise x 2 spanwise (upper/lower) regions; the regions' pressure
 # and viscous forces and moments add up to the patch totals of OpenFOAM's
 # forces function object on the same patch and moment point (the integration
-# swimForces wraps) to round-off; 2 ranks give the same region loads to the
-# overset tolerance of test_undulatingFoil; bad input names the keyword.
+# swimForces wraps: swimForces::total() is its sum) to round-off, also on 2
+# ranks, which give the serial region loads to the overset tolerance of
+# test_undulatingFoil; bad input names the keyword. Then the 3D cownose ray
+# (3 steps): the same sums with the moment point carried by the surge, the
+# left fin's regions mirroring the right fin's, and swimPlotRegionLoads.
 . "$(dirname "$0")/lib/common.sh"
 tutorial="$SWIM_TOP/tutorials/tethered/undulatingFoil2D"
 
