@@ -5,7 +5,8 @@
 # swims towards and its velocity opposes the swimming direction; the body
 # state and forces stay finite and the first force is the counterflow's drag;
 # the C-grid's points are the closed-form body wave plus the body's
-# displacement to round-off; 2 ranks give the serial body history within
+# displacement to round-off, the background's (which follows the body) the
+# displacement alone; 2 ranks give the serial body history within
 # the overset tolerance.
 . "$(dirname "$0")/lib/common.sh"
 tutorial="$SWIM_TOP/tutorials/selfPropelled/robotFishCounterflow"
@@ -63,7 +64,7 @@ PY
 pass "moved mesh OK; counterflow: inlet ahead of the fish, inflow 0.05 m/s against the swimming direction"
 
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "body state or moved points wrong"
-import math, sys
+import math, re, sys
 import numpy as np, foamio, swimfoam
 end = sys.argv[1]
 rows = swimfoam.read_table("postProcessing/swimmerMotion/0/body.dat")
@@ -81,7 +82,13 @@ time = float(end)
 pos = swimfoam.scalar(f"{end}/uniform/swimmerBodyState", "position")
 X = foamio.read_vector_list("constant/polyMesh/points")
 P = foamio.read_vector_list(f"{end}/polyMesh/points")
-moved = np.abs(P - X).max(axis=1) > 0
+# mergeMeshes keeps the background's points first, then the C-grid's
+nBackground = int(re.search(r"nPoints: (\d+)", open("log.blockMesh").read()).group(1))
+background = np.arange(len(X)) < nBackground
+errBackground = np.abs(P[background] - X[background] - [-pos, 0, 0]).max()
+print(f"{nBackground} background points follow the body to {errBackground:.2e} m")
+assert errBackground < 1e-12
+moved = ~background
 xi = np.clip(X[moved, 0]/L, 0, 1)
 r = 1 - 1/(1 + a_rate*time)
 h = r*L*(0.02 - 0.08*xi + 0.16*xi**2)*np.sin(2*math.pi*L/lam*xi - 2*math.pi*f*time)
@@ -93,12 +100,15 @@ print(f"{moved.sum()} moved points at t = {time:g} (r = {r:.4f}), body position 
       f"{pos:.3e} m: max deviation from the closed form {err:.2e} m")
 assert moved.sum() > 1000 and err < 1e-12
 PY
-pass "body state finite, first force is drag; moved points = closed-form wave + surge"
+pass "body state finite, first force is drag; C-grid = closed-form wave + surge, background = surge"
 
 cd "$WORK/robotFishCounterflowParallel"
 runDecomposed "$solver"
-# body.dat: speed and F; overset donors are chosen per
-# processor in v1912: ~5e-4 at most
+# body.dat: speed and F. Overset donors are chosen per processor in v1912
+# where a split crosses the C-grid (7.5e-3 measured with
+# trackingInverseDistance in the followed channel); the decomposition keeps
+# the C-grid and its donors on one rank: 3e-9 with that stencil, 7e-9 with
+# swimOverset (the linear solvers' tolerance 1e-10)
 compareWithSerial "$WORK/robotFishCounterflow/postProcessing/swimmerMotion/0/body.dat" \
-    postProcessing/swimmerMotion/0/body.dat speed:2e-3 F:2e-3
-pass "2 ranks: body velocity and force match serial within 2e-3"
+    postProcessing/swimmerMotion/0/body.dat speed:1e-6 F:1e-6
+pass "2 ranks: body velocity and force match serial within 1e-6"

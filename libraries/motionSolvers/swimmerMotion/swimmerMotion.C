@@ -12,6 +12,8 @@
 #include "volFields.H"
 #include "twoDPointCorrector.H"
 #include "planarMotionCheck.H"
+#include "wallPolyPatch.H"
+#include "restartTimeCheck.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -62,7 +64,62 @@ Foam::labelList Foam::swimmerMotion::bodyPatches(const dictionary& dict) const
             ids.insert(patchi);
         }
     }
+    if (ids.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'bodyPatches' in dictionary " << dict.name()
+            << " is empty: the body's force would be zero. Give the wall"
+            << " patches of the swimmer; valid patches: " << patches.names()
+            << exit(FatalIOError);
+    }
     return ids.sortedToc();
+}
+
+
+void Foam::swimmerMotion::checkBodyPatches
+(
+    const dictionary& dict,
+    const labelList& cells
+) const
+{
+    // The force is that of the moved body: a patch that is no wall, or a
+    // wall outside the moved zone (the background's), would falsify it
+    bitSet inZone(mesh().nCells());
+    inZone.set(cells);
+
+    const polyBoundaryMesh& patches = mesh().boundaryMesh();
+    wordList bad;
+    for (const label patchi : bodyPatches_)
+    {
+        const polyPatch& pp = patches[patchi];
+        label nOutside = 0;
+        for (const label celli : pp.faceCells())
+        {
+            if (!inZone.test(celli))
+            {
+                ++nOutside;
+            }
+        }
+        const bool isWall = isA<wallPolyPatch>(pp);
+        if
+        (
+            !isWall
+         || returnReduce(nOutside, sumOp<label>()) > 0
+         || returnReduce(pp.size(), sumOp<label>()) == 0
+        )
+        {
+            bad.append(pp.name() + (isWall ? "" : " (type " + pp.type() + ")"));
+        }
+    }
+    if (bad.size())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'bodyPatches' in dictionary " << dict.name()
+            << ": " << bad << " are not wall patches (with faces) of the"
+            << " moved cellZone '" << dict.get<word>("cellZone") << "'."
+            << " Give only the swimmer's walls inside that zone"
+            << exit(FatalIOError);
+    }
 }
 
 
@@ -188,6 +245,7 @@ Foam::swimmerMotion::swimmerMotion
             coeffDict(), "rhoInf", 1, kinematicsInput::positive()
         )
     ),
+    divergenceCheck_(coeffDict()),
     forces_(),
     lastTimeIndex_(-1),
     lastTime_(0),
@@ -196,8 +254,12 @@ Foam::swimmerMotion::swimmerMotion
     planeNormal_(Zero),
     inversionCheck_(),
     containmentCheck_(),
+    follower_(),
     points_(mesh.points())
 {
+    // Before the solver reads the fields (and this the body state)
+    restartTimeCheck::checkStart(time(), typeName);
+
     if (points0_.size() != mesh.nPoints())
     {
         FatalErrorInFunction
@@ -217,6 +279,7 @@ Foam::swimmerMotion::swimmerMotion
     syncTools::syncPointList(mesh, isMoved, orEqOp<bool>(), false);
     zonePoints_ = findIndices(isMoved, true);
     zonePoints0_ = pointField(points0_, zonePoints_);
+    checkBodyPatches(coeffDict(), cells);
 
     const twoDPointCorrector& twoD = twoDPointCorrector::New(mesh);
     if (twoD.required())
@@ -228,6 +291,17 @@ Foam::swimmerMotion::swimmerMotion
             *kinematics_, zonePoints0_, time().startTime().value()
         );
         planar.checkDirection(body_->direction(), coeffDict());
+    }
+
+    follower_ = followingBackground::New
+    (
+        coeffDict(), mesh, points0_, zonePoints_, body_->direction(),
+        planeNormal_
+    );
+    if (follower_)
+    {
+        Info<< typeName << ": the background follows the body (projector "
+            << follower_->projector() << ")" << endl;
     }
 
     const deformationExtent extent(coeffDict());
@@ -315,6 +389,10 @@ Foam::tmp<Foam::pointField> Foam::swimmerMotion::placePoints(const scalar t) con
         const vector dx = x[i] - X[i];
         points[zonePoints_[i]] = X[i] + dx - (dx & planeNormal_)*planeNormal_;
     }
+    if (follower_)
+    {
+        follower_->place(body_->translation(), points);
+    }
     return tpoints;
 }
 
@@ -355,6 +433,14 @@ void Foam::swimmerMotion::solve()
         forces_ ? forces_->moment() : Zero,
         newStep
     );
+    divergenceCheck_.check
+    (
+        *body_,
+        forces_ ? forces_->total() : Zero,
+        forces_ ? forces_->moment() : Zero,
+        time().value(),
+        typeName
+    );
 
     points_ = placePoints(time().value());
     if (inversionCheck_)
@@ -371,6 +457,11 @@ void Foam::swimmerMotion::solve()
         Info<< typeName << ": body x = " << body_->position()
             << " U = " << body_->speed() << " a = " << body_->acceleration()
             << " F = " << fluidForce();
+        if (follower_)
+        {
+            Info<< " background shift "
+                << follower_->shift(body_->translation());
+        }
         if (!newStep)
         {
             Info<< " coupling iteration " << body_->couplingIterations()

@@ -29,12 +29,18 @@ Description
     once per outer corrector under overSwimFoam (strong coupling). The body history is
     written to postProcessing/swimmerMotion/<startTime>/body.dat, the body
     state into every time directory (uniform/swimmerBodyState); a restart
-    from a time without that state is an error.
+    from a time without that state, or from a time directory left half
+    written (restartTimeCheck), is an error.
 
     Before the mesh is moved, every cell with a moved point is checked for
     inversion; a
     motion that would invert cells stops the run with the time, the number
     of bad cells and their location.
+
+    With 'follow true' the background of an overset mesh translates with
+    the body (followingBackground), so the block stays where it is relative
+    to the background however far the body swims; the containment check
+    then compares the block with the background where it is now.
 
     Works with dynamicOversetFvMesh (stock overPimpleDyMFoam) and with
     dynamicMotionSolverFvMesh (pimpleFoam).
@@ -49,11 +55,19 @@ Usage
     swimmerMotionCoeffs
     {
         cellZone        movingZone;     // the overset block
-        bodyPatches     (foil);         // the swimmer's wall patches
+        bodyPatches     (foil);         // the swimmer's wall patches, all
+                                        // inside cellZone (not empty)
         extent          none;           // none | distance, see deformationExtent
         checkCells      true;           // inversion check (default true);
                                         // an overset block is also checked
                                         // to stay inside its background
+        maxAcceleration 1e3;            // [m/s^2], default 1e3: a larger
+                                        // or non-finite body acceleration,
+                                        // or a non-finite force, stops the
+                                        // run (bodyDivergenceCheck)
+        follow          true;           // optional, default false: the
+                                        // background translates with the
+                                        // body, see followingBackground
 
         rhoInf          1000;           // fluid density [kg/m^3]; required
                                         // for surge, else default 1
@@ -94,7 +108,9 @@ SourceFiles
 #include "deformationExtent.H"
 #include "cellInversionCheck.H"
 #include "oversetContainmentCheck.H"
+#include "followingBackground.H"
 #include "bodyMotion.H"
+#include "bodyDivergenceCheck.H"
 #include "swimForces.H"
 #include "OFstream.H"
 
@@ -132,6 +148,9 @@ class swimmerMotion
         //- Fluid density for the forces
         scalar rhoInf_;
 
+        //- Stop a diverging coupling before the step is written
+        const bodyDivergenceCheck divergenceCheck_;
+
         //- Force integration, made at the first solve (the fields exist)
         mutable autoPtr<swimForces> forces_;
 
@@ -155,6 +174,9 @@ class swimmerMotion
         //- when the moved cells are not a separate mesh component)
         autoPtr<oversetContainmentCheck> containmentCheck_;
 
+        //- The background translating with the body (empty: still)
+        autoPtr<followingBackground> follower_;
+
         //- Points at the last solve
         pointField points_;
 
@@ -166,6 +188,13 @@ class swimmerMotion
 
         //- Body patch indices (FatalIOError listing the patches)
         labelList bodyPatches(const dictionary& dict) const;
+
+        //- Refuse body patches that are not walls of the moved zone
+        void checkBodyPatches
+        (
+            const dictionary& dict,
+            const labelList& cells
+        ) const;
 
         //- Read the body state of a restart (an error if it is missing)
         void readBodyState();

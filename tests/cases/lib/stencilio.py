@@ -94,3 +94,21 @@ def patch_range(path, name):
     m = re.search(r"\b" + re.escape(name) + r"\s*\{([^}]*)\}", text)
     entries = dict(re.findall(r"(\w+)\s+([^;]+);", m.group(1)))
     return int(entries["startFace"]), int(entries["nFaces"])
+
+
+def inside_outline(C, X, faces, face_ids):
+    """Which points C lie inside the closed outline that the back-plane edges
+    of the given wall faces of a 2D mesh (X its points) form: the crossing
+    number of a ray in +x (an implementation independent of swimOverset's)."""
+    zmin = X[:, 2].min()
+    edges = []
+    for i in face_ids:
+        back = [p for p in faces[i] if abs(X[p, 2] - zmin) < 1e-9]
+        assert len(back) == 2, f"face {i} has {len(back)} points on the back plane"
+        edges.append(back)
+    e = np.array(edges)
+    a, b = X[e[:, 0], :2], X[e[:, 1], :2]
+    x, y = C[:, 0:1], C[:, 1:2]
+    cond = (a[:, 1] > y) != (b[:, 1] > y)
+    xc = a[:, 0] + (y - a[:, 1])*(b[:, 0] - a[:, 0])/np.where(cond, b[:, 1] - a[:, 1], 1)
+    return np.sum(cond & (xc > x), axis=1) % 2 == 1

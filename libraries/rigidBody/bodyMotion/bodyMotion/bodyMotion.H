@@ -127,6 +127,14 @@ public:
             return position()*direction_;
         }
 
+        //- Translation of the body from its initial placement, in all
+        //  directions (the centre of mass for a free body); what a
+        //  background that follows the body moves by
+        virtual vector translation() const
+        {
+            return displacement();
+        }
+
         //- Rotation of the body from its initial orientation
         virtual tensor rotation() const
         {
@@ -169,6 +177,13 @@ public:
         virtual bool converged() const
         {
             return true;
+        }
+
+        //- Is the body held in place (tethered: its swimming speed is that
+        //  of the free stream)
+        virtual bool tethered() const
+        {
+            return false;
         }
 
         //- Does the body carry state that a restart needs
