@@ -385,7 +385,7 @@ Foam::motorSynchronisation::solve(const scalar relTol) const
     Foam::cvodeFlagCheck(CVodeInit(cv.memory, rhs, 0, cv.state), "CVodeInit");
     // Angles of order 1e2 rad after a run: absolute tolerance to match
     Foam::cvodeFlagCheck(CVodeSStolerances(cv.memory, relTol, 1e-3*relTol), "CVodeSStolerances");
-    checkFlag
+    Foam::cvodeFlagCheck
     (
         CVodeSetUserData
         (
@@ -398,7 +398,7 @@ Foam::motorSynchronisation::solve(const scalar relTol) const
     Foam::cvodeFlagCheck(CVodeSetMaxStep(cv.memory, 0.5*writeInterval_), "CVodeSetMaxStep");
     cv.matrix = SUNDenseMatrix(nStates, nStates, cv.context);
     cv.solver = SUNLinSol_Dense(cv.state, cv.matrix, cv.context);
-    checkFlag
+    Foam::cvodeFlagCheck
     (
         CVodeSetLinearSolver(cv.memory, cv.solver, cv.matrix),
         "CVodeSetLinearSolver"

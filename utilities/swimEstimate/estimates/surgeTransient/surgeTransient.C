@@ -123,7 +123,7 @@ public:
         memory_ = CVodeCreate(CV_BDF, context_);
         checkCreated(memory_, "CVodeCreate");
         Foam::cvodeFlagCheck(CVodeInit(memory_, surgeRhs, 0, state_), "CVodeInit");
-        checkFlag
+        Foam::cvodeFlagCheck
         (
             CVodeSVtolerances(memory_, relTol, absTol_), "CVodeSVtolerances"
         );
@@ -134,7 +134,7 @@ public:
         checkCreated(matrix_, "SUNDenseMatrix");
         linearSolver_ = SUNLinSol_Dense(state_, matrix_, context_);
         checkCreated(linearSolver_, "SUNLinSol_Dense");
-        checkFlag
+        Foam::cvodeFlagCheck
         (
             CVodeSetLinearSolver(memory_, linearSolver_, matrix_),
             "CVodeSetLinearSolver"
@@ -142,12 +142,12 @@ public:
 
         if (eqns.targets.size())
         {
-            checkFlag
+            Foam::cvodeFlagCheck
             (
                 CVodeRootInit(memory_, eqns.targets.size(), approachRoots),
                 "CVodeRootInit"
             );
-            checkFlag
+            Foam::cvodeFlagCheck
             (
                 CVodeSetRootDirection(memory_, rootDirections.data()),
                 "CVodeSetRootDirection"
@@ -163,7 +163,7 @@ public:
         Foam::cvodeFlagCheck(flag, "CVode");
         if (flag == CV_ROOT_RETURN)
         {
-            checkFlag
+            Foam::cvodeFlagCheck
             (
                 CVodeGetRootInfo(memory_, rootsFound.data()), "CVodeGetRootInfo"
             );
