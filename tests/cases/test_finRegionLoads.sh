@@ -64,7 +64,11 @@ PY
 freshCase "$tutorial" finRegionLoads
 ./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
 setControl "adjustTimeStep no" "deltaT 0.002" "endTime 0.02" "writeControl timeStep" \
-           "writeInterval 100" "writePrecision 17" "functions/regions $regions"
+           "writeInterval 100" "writePrecision 17" "functions/regions $regions" \
+           "libs (overset swimOverset)"
+# swimFoam's stencil: the same donors on any decomposition (the tutorial's
+# trackingInverseDistance picks them per processor: 1.1e-2 per region here)
+foamDictionary system/fvSchemes -entry oversetInterpolation/method -set swimOverset > /dev/null
 rm -rf "$WORK/finRegionLoadsParallel"
 cp -r . "$WORK/finRegionLoadsParallel"
 run overPimpleDyMFoam
