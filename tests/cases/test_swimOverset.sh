@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # swimFoam's overset stencil (libswimOverset, method swimOverset) on the
-# tethered foil's moving C-grid, stock overPimpleDyMFoam:
+# tethered foil's moving C-grid, stock overPimpleDyMFoam, with the low-noise
+# options (nLayers 2, refreshUncovered; the defaults run in the multi-block
+# and cownoseRay tests):
 # - 50 steps of the moving block with checkTracking: every tracked donor is
 #   compared with a search from scratch (the run stops on any difference),
 #   and the tracking really is used (tracked = acceptors after step 1);
@@ -27,7 +29,8 @@ rm -rf "$conv" && cp -r . "$conv"
 foamDictionary system/controlDict -entry functions -set "{}" > /dev/null
 foamDictionary system/controlDict -entry libs -set "(overset swimOverset)" > /dev/null
 foamDictionary system/fvSchemes -entry oversetInterpolation -set \
-    "{ method swimOverset; log true; writeStencil true; checkTracking true; }" > /dev/null
+    "{ method swimOverset; log true; writeStencil true; checkTracking true;
+       nLayers 2; refreshUncovered true; }" > /dev/null
 run foamFormatConvert -constant
 base="$WORK/swimOverset.base"
 rm -rf "$base" && cp -r . "$base"

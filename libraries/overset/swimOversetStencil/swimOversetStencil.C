@@ -239,10 +239,10 @@ void Foam::swimOversetStencil::findOversetPatches()
 
 
 Foam::PtrList<Foam::closedSurfaceInside>
-Foam::swimOversetStencil::bodySurfaces() const
+Foam::swimOversetStencil::bodySurfaces(const pointField& points) const
 {
-    const pointField& points = mesh_.points();
     const faceList& faces = mesh_.faces();
+    const bool current = &points == &mesh_.points();
 
     // Triangles (fan round the face centre) of the local faces per zone
     List<List<pointField>> tris(nZones_);
@@ -263,7 +263,8 @@ Foam::swimOversetStencil::bodySurfaces() const
                 continue;
             }
             const face& f = faces[pp.start() + facei];
-            const point& c = pp.faceCentres()[facei];
+            const point c =
+                current ? pp.faceCentres()[facei] : f.centre(points);
             forAll(f, k)
             {
                 tri.append(points[f[k]]);
@@ -322,6 +323,77 @@ void Foam::swimOversetStencil::cutHoles
             )
             {
                 cellTypes_[celli] = HOLE;
+            }
+        }
+    }
+}
+
+
+Foam::point Foam::swimOversetStencil::cellCentre
+(
+    const label celli,
+    const pointField& points
+) const
+{
+    // Pyramids on the faces from the face-centre average, as OpenFOAM's
+    // own cell centres
+    const cell& c = mesh_.cells()[celli];
+    const faceList& faces = mesh_.faces();
+    point estimate(Zero);
+    for (const label facei : c)
+    {
+        estimate += faces[facei].centre(points);
+    }
+    estimate /= c.size();
+    point sum(Zero);
+    scalar volume = 0;
+    for (const label facei : c)
+    {
+        const face& f = faces[facei];
+        const point fc = f.centre(points);
+        const scalar v = mag((f.areaNormal(points) & (fc - estimate)))/3;
+        sum += v*(0.75*fc + 0.25*estimate);
+        volume += v;
+    }
+    return volume > VSMALL ? sum/volume : estimate;
+}
+
+
+void Foam::swimOversetStencil::refreshUncovered()
+{
+    // The cells that were holes at the start of the step (the mesh's old
+    // points: the same in an uninterrupted and a restarted run) and are
+    // ordinary cells now carry the values of a hole: interpolate them once
+    const pointField& oldPoints = mesh_.oldPoints();
+    if (&oldPoints == &mesh_.points())
+    {
+        return;
+    }
+    const PtrList<closedSurfaceInside> oldSurfaces = bodySurfaces(oldPoints);
+    const labelList& zoneID = this->zoneID();
+    forAll(cellTypes_, celli)
+    {
+        if (cellTypes_[celli] != CALCULATED)
+        {
+            continue;
+        }
+        forAll(oldSurfaces, bodyZone)
+        {
+            if (!oldSurfaces.set(bodyZone) || zoneID[celli] == bodyZone)
+            {
+                continue;
+            }
+            const closedSurfaceInside& surf = oldSurfaces[bodyZone];
+            boundBox near(surf.bounds());
+            near.inflate(0.1);
+            if (!near.contains(mesh_.cellCentres()[celli]))
+            {
+                continue;
+            }
+            if (surf.inside(cellCentre(celli, oldPoints)))
+            {
+                cellTypes_[celli] = INTERPOLATED;
+                break;
             }
         }
     }
@@ -714,11 +786,15 @@ void Foam::swimOversetStencil::calculate()
     const labelList& nei = mesh_.faceNeighbour();
 
     // 1. Holes
-    cutHoles(bodySurfaces());
+    cutHoles(bodySurfaces(mesh_.points()));
     timing_.holes = increment();
 
     // 2. Acceptor layers
     addLayers();
+    if (refreshUncovered_)
+    {
+        refreshUncovered();
+    }
     DynamicList<label> acceptors;
     forAll(cellTypes_, celli)
     {
@@ -1118,6 +1194,7 @@ Foam::swimOversetStencil::swimOversetStencil
     (
         dict.getOrDefault<wordRes>("holeCuttingPatches", wordRes())
     ),
+    refreshUncovered_(dict.getOrDefault<bool>("refreshUncovered", false)),
     stopOnOrphans_(dict.getOrDefault<bool>("stopOnOrphans", true)),
     tracking_(dict.getOrDefault<bool>("tracking", true)),
     checkTracking_(dict.getOrDefault<bool>("checkTracking", false)),

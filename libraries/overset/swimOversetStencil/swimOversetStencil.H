@@ -57,6 +57,13 @@ Usage
         holeCuttingPatches ();  // patches (names or regexes) that cut holes;
                                 // empty: every wall patch that encloses a
                                 // body (fluid outside it)
+        refreshUncovered false; // a cell that was a hole at the start of
+                                // the step and is an ordinary cell now is
+                                // interpolated once (its values are a
+                                // hole's); with nLayers 2 it brings the
+                                // tethered foil's force noise to v1912's
+                                // trackingInverseDistance level
+                                // (doc/overset.md)
         stopOnOrphans   true;   // stop when an acceptor has no donor
         tracking        true;   // start from last update's donors
         checkTracking   false;  // also search from scratch and compare
@@ -121,6 +128,7 @@ private:
 
             label nLayers_;
             wordRes holeCuttingPatchNames_;
+            bool refreshUncovered_;
             bool stopOnOrphans_;
             bool tracking_;
             bool checkTracking_;
@@ -179,7 +187,17 @@ private:
         void findOversetPatches();
 
         //- Body surfaces of every zone (gathered from all processors)
-        PtrList<closedSurfaceInside> bodySurfaces() const;
+        PtrList<closedSurfaceInside> bodySurfaces
+        (
+            const pointField& points
+        ) const;
+
+        //- A cell's centre for other points of the mesh (the old ones)
+        point cellCentre(const label celli, const pointField& points) const;
+
+        //- Cells that were holes at the start of the step and are ordinary
+        //  cells now become acceptors for this update
+        void refreshUncovered();
 
         void cutHoles(const PtrList<closedSurfaceInside>& surfaces);
         void addLayers();
