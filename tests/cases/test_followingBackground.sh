@@ -23,41 +23,26 @@ tutorial="$SWIM_TOP/tutorials/selfPropelled/carangiform2D"
 prepareCase() {
     local follow=$2
     freshCase "$tutorial" "$1"
-    "$SWIMFOAM_PYTHON" - "$follow" <<'PY'
-import re, sys
-def setEntries(path, entries):
-    s = open(path).read()
-    for key, value in entries.items():
-        s, n = re.subn(r"(?m)(^|\s)(%s\s+)[^;]+;" % re.escape(key),
-                       r"\g<1>\g<2>%s;" % value, s, count=1)
-        assert n == 1, (path, key)
-    open(path, "w").write(s)
-# 1 body length ahead of the snout, the strip to 0.8 behind the trailing
-# edge, 1.2 more behind it: cells growing by 1.2 from the strip's 0.035 as
-# in the tutorial
-setEntries("system/blockMeshDict", {"x0": -1.5, "x2": 1.8, "x3": 3, "nxAhead": 10,
-           "nxStrip": 66, "nxBehind": 11, "gradeAhead": 0.168, "gradeBehind": 6.81})
-setEntries("system/fvSchemes", {"searchBoxDivisions": "((130 60 1) (100 35 1))"})
-p = "constant/dynamicMeshDict"
+    # 1 body length ahead of the snout, the strip to 0.8 behind the trailing
+    # edge, 1.2 more behind it: cells growing by 1.2 from the strip's 0.035
+    # as in the tutorial. (By text: foamDictionary would write the
+    # blockMeshDict's $x0 references out expanded with the old values.)
+    "$SWIMFOAM_PYTHON" - <<'PY'
+import re
+p = "system/blockMeshDict"
 s = open(p).read()
-start = s.index("    body\n")
-depth, i = 0, s.index("{", start)
-while True:
-    depth += {"{": 1, "}": -1}.get(s[i], 0)
-    i += 1
-    if depth == 0:
-        break
-body = """    body
-    {
-        type        prescribed;
-        speed       constant 1;
-        direction   (-1 0 0);
-    }"""
-s = s[:start] + body + s[i:]
-s, n = re.subn(r"(?m)^(    follow\s+)\w+;", r"\g<1>%s;" % sys.argv[1], s)
-assert n == 1
+for key, value in {"x0": -1.5, "x2": 1.8, "x3": 3, "nxAhead": 10, "nxStrip": 66,
+                   "nxBehind": 11, "gradeAhead": 0.168, "gradeBehind": 6.81}.items():
+    s, n = re.subn(r"(?m)(^|\s)(%s\s+)[^;]+;" % re.escape(key), r"\g<1>\g<2>%s;" % value, s, count=1)
+    assert n == 1, key
 open(p, "w").write(s)
 PY
+    foamDictionary system/fvSchemes -entry oversetInterpolation/searchBoxDivisions \
+        -set "((130 60 1) (100 35 1))" > /dev/null
+    foamDictionary constant/dynamicMeshDict -entry swimmerMotionCoeffs/body \
+        -set "{ type prescribed; speed constant 1; direction (-1 0 0); }" > /dev/null
+    foamDictionary constant/dynamicMeshDict -entry swimmerMotionCoeffs/follow \
+        -set "$follow" > /dev/null
     ./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
     # moveDynamicMesh links neither the overset mesh nor swimFoam's solver
     foamDictionary system/controlDict -entry libs \

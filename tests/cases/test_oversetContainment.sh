@@ -17,27 +17,8 @@ prepareCase() {
     freshCase "$src" "$1"
     run blockMesh
     run setFields
-    cat > body.tmp <<'DICT'
-{
-    type        prescribed;
-    speed       constant 2.1;
-    direction   (-1 0 0);
-}
-DICT
-    "$SWIMFOAM_PYTHON" - <<'PY'
-import re
-p = "constant/dynamicMeshDict"
-s = open(p).read()
-start = s.index("    body\n")
-depth, i = 0, s.index("{", start)
-while True:
-    depth += {"{": 1, "}": -1}.get(s[i], 0)
-    i += 1
-    if depth == 0:
-        break
-body = "    body\n" + "".join("    " + l for l in open("body.tmp").read().splitlines(True))
-open(p, "w").write(s[:start] + body + s[i:])
-PY
+    foamDictionary constant/dynamicMeshDict -entry swimmerMotionCoeffs/body \
+        -set "{ type prescribed; speed constant 2.1; direction (-1 0 0); }" > /dev/null
     # moveDynamicMesh links neither the overset mesh nor swimFoam's solver
     foamDictionary system/controlDict -entry libs \
         -add '("liboverset.so" "libswimMotionSolvers.so")' > /dev/null

@@ -110,6 +110,8 @@ public:
         };
 
         bool operator==(const donorCandidate& b) const;
+
+        //- (List<donorCandidate> needs it)
         bool operator!=(const donorCandidate& b) const
         {
             return !operator==(b);

@@ -775,7 +775,11 @@ void Foam::swimOversetStencil::calculate()
         last = now;
         return dt;
     };
-    timing_ = timing();
+    // Processor time of the update's parts [s], printed with log
+    struct
+    {
+        scalar holes = 0, layers = 0, search = 0, exchange = 0, weights = 0;
+    } timing_;
 
     const labelList& zoneID = this->zoneID();
     const pointField& C = mesh_.cellCentres();

@@ -107,15 +107,6 @@ class swimOversetStencil
 {
 public:
 
-    //- Processor time of the parts of the last update [s]
-    struct timing
-    {
-        scalar holes = 0;
-        scalar layers = 0;
-        scalar search = 0;
-        scalar exchange = 0;
-        scalar weights = 0;
-    };
 
 
 private:
@@ -177,7 +168,6 @@ private:
             labelListList cellStencil_;
             List<scalarList> cellInterpolationWeights_;
             scalarList cellInterpolationWeight_;
-            timing timing_;
 
 
     // Private Member Functions
@@ -318,12 +308,6 @@ public:
             const pointList& donorCcs,
             scalarList& weights
         ) const;
-
-        //- Processor time of the last update's parts
-        const timing& lastTiming() const
-        {
-            return timing_;
-        }
 };
 
 
