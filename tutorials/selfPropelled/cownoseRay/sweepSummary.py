@@ -1,0 +1,214 @@
+#!/usr/bin/env python3
+# swimFoam: bio-inspired swimmer simulation on OpenFOAM
+# Copyright (C) 2026 swimFoam developers
+# License: GPL-3.0-or-later (see LICENSE)
+"""Tabulate and plot a cownose-ray sweep run to steady swimming (./sweep -steady).
+
+For every case lambda<L>_f<F> of the sweep directory, from the swimPerf
+function object's per-beat table (cycles.dat) and the body history
+(body.dat), both joined over restarts:
+
+- the last complete beat's mean speed U (m/s, BL/s, U/c with c = f lambda,
+  the stride length U/f), its residual oscillation (Umax - Umin)/2/U, the
+  surge force amplitude (max - min)/2 over that beat, the mean input power
+  <P_in> and its amplitude, the book's efficiency <P_out>/<P_in>, the
+  Froude efficiency, St = f A_pp/U and Re = U BL/nu;
+- the beats run, whether the last is steady by the function object's rule
+  (sweep.done), and the solver's CPU time (ExecutionTime of the master
+  rank, summed over the restarts) and time steps.
+
+Writes sweepSummary.md (a markdown table), sweepSummary.dat (the same
+numbers, whitespace separated, one header line of column names) and the
+figures sweepSpeed.png (U against lambda at 1 Hz and against f at
+lambda = 2.5 BL), sweepForce.png (force amplitude against f with the
+least-squares fit a f^2) and sweepEfficiency.png (efficiency against
+lambda, f and U/c), like the book's Figs. 4.14-4.19.
+
+Usage:
+    sweepSummary.py [--dir sweep.cases] [--output DIR]
+"""
+
+import argparse
+import glob
+import os
+import re
+
+import numpy as np
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+import swimfoam  # noqa: E402  (swimFoam's utilities/python, etc/bashrc)
+
+# (name, format) of the summary's columns, in order: the one definition of
+# sweepSummary.md's and sweepSummary.dat's columns
+COLUMNS = [
+    ("lambdaBL", "%.3g"), ("f", "%.3g"), ("beats", "%d"), ("steady", "%d"),
+    ("U", "%.4f"), ("UBL", "%.3f"), ("Uc", "%.3f"), ("stride", "%.3f"),
+    ("Uosc", "%.3f"), ("Famp", "%.3f"), ("Pin", "%.3f"), ("PinAmp", "%.3f"),
+    ("eta", "%.3f"), ("etaFroude", "%.3f"), ("St", "%.3f"), ("Re", "%.3g"),
+    ("cpu", "%.0f"), ("steps", "%d"),
+]
+HEADINGS = {
+    "lambdaBL": "λ [BL]", "f": "f [Hz]", "beats": "beats", "steady": "steady",
+    "U": "U [m/s]", "UBL": "U [BL/s]", "Uc": "U/c", "stride": "U/f [m]",
+    "Uosc": "U osc.", "Famp": "F amp. [N]", "Pin": "⟨P_in⟩ [W]",
+    "PinAmp": "P_in amp. [W]", "eta": "η = ⟨P_out⟩/⟨P_in⟩",
+    "etaFroude": "η_F", "St": "St", "Re": "Re",
+    "cpu": "CPU [s/rank]", "steps": "steps",
+}
+_CASE = re.compile(r"lambda([0-9.]+)_f([0-9.]+)$")
+
+
+def solver_cost(case):
+    """(CPU seconds of the master rank, time steps) over the solver logs."""
+    cpu, steps = 0.0, 0
+    for log in sorted(glob.glob(os.path.join(case, "log.overPimpleDyMFoam*"))
+                      + glob.glob(os.path.join(case, "log.overSwimFoam*"))):
+        last = 0.0
+        with open(log, errors="replace") as f:
+            for line in f:
+                if line.startswith("Time = "):
+                    steps += 1
+                elif line.startswith("ExecutionTime = "):
+                    last = float(line.split()[2])
+        cpu += last
+    return cpu, steps
+
+
+def summarise(case):
+    """The summary row (dict) of one case, or None if no beat is complete."""
+    match = _CASE.search(os.path.basename(os.path.normpath(case)))
+    if not match:
+        return None
+    kin = swimfoam.Dictionary(
+        os.path.join(case, "constant", "dynamicMeshDict"),
+        "swimmerMotionCoeffs/kinematics")
+    BL = kin.scalar("bodyLength")
+    f = kin.scalar("frequency")
+    wavelength = kin.scalar("chordLength")/kin.scalar("chordWaves")
+    try:
+        cycles = swimfoam.read_series(case, "swimPerf", "cycles.dat")
+        steps = swimfoam.read_series(case, "swimPerf",
+                                     "swimmingPerformance.dat")
+    except FileNotFoundError:
+        return None
+    if cycles.rows() == 0:
+        return None
+    last = cycles.last()
+    t0, t1 = last["tStart"], last["tEnd"]
+    inBeat = (steps["time"] >= t0 - 1e-9) & (steps["time"] <= t1 + 1e-9)
+    F, Pin = steps["F"][inBeat], steps["Pin"][inBeat]
+    cpu, nSteps = solver_cost(case)
+    U = last["U"]
+    return {
+        "lambdaBL": wavelength/BL, "f": f, "beats": cycles.rows(),
+        "steady": int(last["steady"]),
+        "U": U, "UBL": U/BL, "Uc": U/(f*wavelength), "stride": U/f,
+        "Uosc": last["Uresidual"], "Famp": (F.max() - F.min())/2,
+        "Pin": last["Pin"], "PinAmp": (Pin.max() - Pin.min())/2,
+        "eta": last["etaFin"], "etaFroude": last["etaFroude"],
+        "St": last["St"], "Re": last["Re"], "cpu": cpu, "steps": nSteps,
+    }
+
+
+def write_tables(rows, output):
+    names = [n for n, _ in COLUMNS]
+    with open(os.path.join(output, "sweepSummary.dat"), "w") as dat:
+        dat.write(" ".join(names) + "\n")
+        for r in rows:
+            dat.write(" ".join(fmt % r[n] for n, fmt in COLUMNS) + "\n")
+    with open(os.path.join(output, "sweepSummary.md"), "w") as md:
+        md.write("| " + " | ".join(HEADINGS[n] for n in names) + " |\n")
+        md.write("|" + "---|"*len(names) + "\n")
+        for r in rows:
+            md.write("| " + " | ".join(fmt % r[n] for n, fmt in COLUMNS)
+                     + " |\n")
+
+
+def plot(rows, output):
+    atF1 = sorted((r for r in rows if abs(r["f"] - 1) < 1e-9),
+                  key=lambda r: r["lambdaBL"])
+    atL25 = sorted((r for r in rows if abs(r["lambdaBL"] - 2.5) < 1e-3),
+                   key=lambda r: r["f"])
+
+    def marker(r):
+        return "o" if r["steady"] else "x"
+
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+    a1.plot([r["lambdaBL"] for r in atF1], [r["UBL"] for r in atF1], "k-")
+    for r in atF1:
+        a1.plot(r["lambdaBL"], r["UBL"], "k" + marker(r))
+    a1.set_xscale("log")
+    a1.set_xlabel("λ [BL]")
+    a1.set_ylabel("steady U [BL/s]")
+    a1.set_title("f = 1 Hz")
+    a2.plot([r["f"] for r in atL25], [r["UBL"] for r in atL25], "k-")
+    for r in atL25:
+        a2.plot(r["f"], r["UBL"], "k" + marker(r))
+    a2.set_xlabel("f [Hz]")
+    a2.set_ylabel("steady U [BL/s]")
+    a2.set_title("λ = 2.5 BL  (o steady, x not yet)")
+    for a in (a1, a2):
+        a.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(output, "sweepSpeed.png"), dpi=110)
+    plt.close(fig)
+
+    fig, a = plt.subplots(figsize=(5, 4))
+    fs = np.array([r["f"] for r in atL25])
+    amps = np.array([r["Famp"] for r in atL25])
+    for r in atL25:
+        a.plot(r["f"], r["Famp"], "k" + marker(r))
+    if len(fs) >= 2:
+        coeff = float(np.dot(fs**2, amps)/np.dot(fs**2, fs**2))
+        ff = np.linspace(0, fs.max()*1.05, 50)
+        a.plot(ff, coeff*ff**2, "r:", label="%.3g f² (least squares)" % coeff)
+        a.legend()
+    a.set_xlabel("f [Hz]")
+    a.set_ylabel("surge force amplitude [N]")
+    a.set_title("λ = 2.5 BL, last beat")
+    a.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(output, "sweepForce.png"), dpi=110)
+    plt.close(fig)
+
+    fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(13, 4))
+    for r in atF1:
+        a1.plot(r["lambdaBL"], r["eta"], "k" + marker(r))
+    a1.set_xscale("log")
+    a1.set_xlabel("λ [BL] (f = 1 Hz)")
+    for r in atL25:
+        a2.plot(r["f"], r["eta"], "k" + marker(r))
+    a2.set_xlabel("f [Hz] (λ = 2.5 BL)")
+    for r in rows:
+        a3.plot(r["Uc"], r["eta"], "k" + marker(r))
+    a3.set_xlabel("U/c")
+    for a in (a1, a2, a3):
+        a.set_ylabel("η = ⟨P_out⟩/⟨P_in⟩")
+        a.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(output, "sweepEfficiency.png"), dpi=110)
+    plt.close(fig)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--dir", default="sweep.cases")
+    parser.add_argument("--output", default=".")
+    args = parser.parse_args()
+    rows = [r for r in (summarise(c) for c in
+                        sorted(glob.glob(os.path.join(args.dir, "lambda*_f*"))))
+            if r is not None]
+    if not rows:
+        raise SystemExit("sweepSummary.py: no case with a complete beat in %s"
+                         % args.dir)
+    rows.sort(key=lambda r: (r["f"], r["lambdaBL"]))
+    write_tables(rows, args.output)
+    plot(rows, args.output)
+    with open(os.path.join(args.output, "sweepSummary.md")) as md:
+        print(md.read(), end="")
+
+
+if __name__ == "__main__":
+    main()
