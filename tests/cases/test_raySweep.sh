@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# The cownose ray's sweep script (tutorials/selfPropelled/cownoseRay/sweep):
+# the case it writes for (lambda, f) has chordWaves = Lc/(lambda BL), the
+# frequency, and the ramp, time-step limit and write interval scaled with
+# T = 1/f; the same command again resumes (an existing case is checked, not
+# rewritten; one with another chordWaves is refused). -steady runs a case in
+# chunks of beats until swimPerf's last beat is flagged steady, continuing
+# an interrupted run, and skips a case that is done. The flow solver is
+# replaced by a stand-in that writes swimPerf's cycles.dat for the beats up
+# to endTime with U_k = 1 - 2^-(k+1) and the function object's rule
+# (|U_k - U_k-1| < 1 % of U_k), so the beat at which the sweep must stop is
+# known: the first steady beat is k = 6 (U changes by 0.79 %), the 7th; the
+# sweep looks after each chunk of 2 beats, so it stops after the chunk
+# ending at 8 beats (4 s at 2 Hz).
+. "$(dirname "$0")/lib/common.sh"
+sweep=$SWIM_TOP/tutorials/selfPropelled/cownoseRay/sweep
+dir=$WORK/raySweep
+rm -rf "$dir"
+mkdir -p "$dir/bin"
+
+cat > "$dir/bin/fakeSwimSolver" <<'EOF'
+#!/bin/bash
+# Stand-in for the flow solver: swimPerf's cycles.dat for the beats up to endTime
+exec "$SWIMFOAM_PYTHON" - "$@" <<'PY'
+import glob, os, subprocess
+def entry(d, e):
+    return subprocess.run(["foamDictionary", d, "-entry", e, "-value"],
+                          capture_output=True, text=True, check=True).stdout.strip()
+f = float(entry("constant/dynamicMeshDict", "swimmerMotionCoeffs/kinematics/frequency"))
+end = float(entry("system/controlDict", "endTime"))
+done = sum(sum(1 for l in open(p) if l.strip() and not l.startswith("#"))
+           for p in glob.glob("postProcessing/swimPerf/*/cycles.dat"))
+start = done/f
+os.makedirs("postProcessing/swimPerf/%g" % start, exist_ok=True)
+with open("postProcessing/swimPerf/%g/cycles.dat" % start, "w") as out:
+    out.write("# cycle tStart tEnd U steady\n")
+    for k in range(done, int(round(end*f))):
+        U, before = 1 - 2.0**-(k + 1), 1 - 2.0**-k
+        steady = int(k > 0 and abs(U - before) < 0.01*U)
+        out.write("%d %g %g %.12g %d\n" % (k, k/f, (k + 1)/f, U, steady))
+print("fakeSwimSolver: endTime %g" % end)
+PY
+EOF
+chmod +x "$dir/bin/fakeSwimSolver"
+export PATH=$dir/bin:$PATH
+
+# Writing a case
+"$sweep" -lambda 2.5 -frequency 2 -dir "$dir" > log.write 2>&1 || { cat log.write >&2; fail "sweep (write)"; }
+c=$dir/lambda2.5_f2
+entry() { foamDictionary "$c/$1" -entry "$2" -value; }
+[ "$(entry constant/dynamicMeshDict swimmerMotionCoeffs/kinematics/chordWaves)" = 0.310345 ] \
+    || fail "chordWaves $(entry constant/dynamicMeshDict swimmerMotionCoeffs/kinematics/chordWaves), not 0.45/(2.5 x 0.58)"
+[ "$(entry constant/dynamicMeshDict swimmerMotionCoeffs/kinematics/frequency)" = 2 ] || fail "frequency"
+[ "$(entry constant/dynamicMeshDict swimmerMotionCoeffs/kinematics/ramp/duration)" = 0.25 ] || fail "ramp not T/2"
+[ "$(entry system/controlDict maxDeltaT)" = 0.005 ] || fail "maxDeltaT not T/100"
+[ "$(entry system/controlDict writeInterval)" = 0.5 ] || fail "writeInterval not T"
+[ ! -e "$c/log.checkMesh" ] && [ ! -d "$c/processor0" ] || fail "the written case is not clean"
+pass "the case of (2.5 BL, 2 Hz): chordWaves, f, ramp, time-step limit, write interval"
+
+"$sweep" -lambda 2.5 -frequency 2 -dir "$dir" > log.again 2>&1 || { cat log.again >&2; fail "sweep (again)"; }
+grep -q "lambda2.5_f2: exists, resumed" log.again || fail "existing case not resumed: $(cat log.again)"
+foamDictionary "$c/constant/dynamicMeshDict" -entry swimmerMotionCoeffs/kinematics/chordWaves -set 0.2 > /dev/null
+if "$sweep" -lambda 2.5 -frequency 2 -dir "$dir" > log.other 2>&1; then fail "a case with another chordWaves accepted"; fi
+grep -q "exists with another chordWaves or frequency" log.other || fail "message: $(cat log.other)"
+foamDictionary "$c/constant/dynamicMeshDict" -entry swimmerMotionCoeffs/kinematics/chordWaves -set 0.310345 > /dev/null
+pass "the same command resumes; a case of another (lambda, f) is refused"
+
+# -steady: a run interrupted after two beats (1 s) is continued to the steady beat
+foamDictionary "$c/system/controlDict" -entry application -set fakeSwimSolver > /dev/null
+touch "$c/log.checkMesh"        # the mesh is not what is tested here
+( cd "$c" && foamDictionary system/controlDict -entry endTime -set 1 > /dev/null \
+      && fakeSwimSolver > log.fakeSwimSolver.0 2>&1 ) || fail "stand-in solver"
+"$sweep" -lambda 2.5 -frequency 2 -dir "$dir" -run -steady -chunk 2 > log.steady 2>&1 \
+    || { cat log.steady >&2; fail "sweep -steady"; }
+[ "$(cat "$c/sweep.done")" = "steady after 8 beats" ] || fail "sweep.done: $(cat "$c/sweep.done")"
+ends=$(cat "$c"/log.fakeSwimSolver.* | sed -n 's/^fakeSwimSolver: endTime //p' | tr '\n' ' ')
+[ "$ends" = "1 2 3 4 " ] || fail "the solver ran to endTime $ends, not 1 (interrupted) 2 3 4"
+pass "-steady continues an interrupted run in chunks of 2 beats and stops at the steady beat"
+
+"$sweep" -lambda 2.5 -frequency 2 -dir "$dir" -run -steady > log.done 2>&1 || fail "sweep (done)"
+[ "$(ls "$c"/log.fakeSwimSolver.* | wc -l)" = 4 ] || fail "a done case was run again"
+grep -q "steady after 8 beats" log.done || fail "done case not reported"
+
+"$sweep" -lambda 5 -frequency 2 -dir "$dir" > /dev/null 2>&1 || fail "sweep (write lambda 5)"
+c5=$dir/lambda5_f2
+foamDictionary "$c5/system/controlDict" -entry application -set fakeSwimSolver > /dev/null
+touch "$c5/log.checkMesh"
+"$sweep" -lambda 5 -frequency 2 -dir "$dir" -run -steady -chunk 2 -maxBeats 3 > log.max 2>&1 \
+    || fail "sweep -maxBeats"
+[ "$(cat "$c5/sweep.done")" = "not steady after 4 beats (-maxBeats 3)" ] \
+    || fail "maxBeats: $(cat "$c5/sweep.done")"
+pass "a done case is skipped; -maxBeats ends a case that is not steady"
