@@ -68,7 +68,7 @@ assert len(X) > 100
 
 pos = swimfoam.scalar(f"{sys.argv[1]}/uniform/swimmerBodyState", "position")
 
-# cownoseRay arc model (kinematics.md 1), the tutorial's parameters; the
+# cownoseRay arc model (doc/kinematics.md), the tutorial's parameters; the
 # ray's surface is within innerDistance of itself, so weight 1
 f, Lc, Ls, Nc, thetaMax, r0 = 1.0, 0.45, 0.29, 0.3103, math.radians(65), 0.06
 Tr = 0.05

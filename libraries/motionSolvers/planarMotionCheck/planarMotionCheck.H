@@ -20,8 +20,10 @@ Description
     tolerance times its largest magnitude. The error names the body-frame
     axis nearest the empty direction, the empty direction and the frame
     entry to change, with the value that fixes it for the planar models
-    (heavePitch, travellingWave, ribbonFin move in their xi-eta plane, so
-    their 'vertical' axis zeta must be the empty direction).
+    (heavePitch and travellingWave move in their xi-eta plane, so their
+    'vertical' axis zeta must be the empty direction; the fin models
+    cownoseRay, rayJointChain and ribbonFin move along zeta and need a 3D
+    mesh). See doc/motion.md.
 
     The frame is not chosen for the user: the models' amplitudes, pitch
     axis, monitor points and swimming direction are given in that frame,

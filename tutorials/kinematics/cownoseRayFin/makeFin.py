@@ -22,7 +22,7 @@ from collections import Counter
 
 import numpy as np
 
-# Planform [m] (kinematics.md section 1 and cases.md)
+# Planform [m] (the book's reference fin, doc/kinematics.md, cownoseRay)
 chordLength = 0.5   # Lc, fin base (root chord)
 span = 0.35         # Ls, root to tip
 rootOffset = 0.06   # half-width of the rigid central body

@@ -9,7 +9,7 @@ the VTK surface series and monitorPoints.csv) and writes
     through the fins at the same phases;
   - monitorPoints.png: the vertical (zeta) motion over the period of the
     mid leading edge, the fin tip and the mid trailing edge, with the closed
-    form of the arc model (kinematics.md section 1) evaluated independently
+    form of the arc model (doc/kinematics.md, cownoseRay) evaluated independently
     from the dictionary's parameters.
 
 Usage: plotPreview.py [caseDir]
@@ -86,7 +86,7 @@ def read_kinematics(path):
     return params
 
 
-# ---- Closed form (kinematics.md section 1) -----------------------------------
+# ---- Closed form (doc/kinematics.md, cownoseRay) -----------------------------
 
 def arc_zeta(X, t, p):
     """Vertical position of a mid-surface fin point X = (xi, eta, 0)"""

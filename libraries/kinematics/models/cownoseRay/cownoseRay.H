@@ -9,7 +9,7 @@ Class
 Description
     Batoid pectoral fins, continuous arc model: every spanwise section of a
     fin bends as an inextensible circular arc whose curvature travels along
-    the chord (book Eqs. 3.5-3.7):
+    the chord (Bianchi 2023, the book's Eqs. 3.5-3.7; doc/kinematics.md):
 
         kappa(xi, t) = r thetaMax sin(D Phi xi - omega t + phi)/Ls
         Phi          = 2 pi Nc/Lc

@@ -7,7 +7,8 @@ Class
     Foam::swimmerKinematicsModels::rayJointChain
 
 Description
-    Batoid pectoral fins, skeletal model of Russo et al. (book Eqs. 3.2-3.4):
+    Batoid pectoral fins, skeletal model of Russo et al. 2015 as written in
+    Bianchi 2023, the book's Eqs. 3.2-3.4 (doc/kinematics.md):
     R chains at the chordwise positions r_j = j Lc/(R - 1), each of S rigid
     radial elements of length l = Ls/S joined in series from the fin root
     line. The element at chordwise position r and spanwise arc length s
