@@ -177,7 +177,7 @@ def plot_monitors(monitors, params, period, out):
         ax.plot(tHalf/period, arc_zeta(params["monitors"][name], tHalf, params), "o",
                 mfc="none", ms=4, color=line.get_color())
         deviation = max(deviation, np.abs(z - arc_zeta(params["monitors"][name], t, params)).max())
-    ax.plot([], [], "ko", mfc="none", ms=4, label="closed form (kinematics.md)")
+    ax.plot([], [], "ko", mfc="none", ms=4, label="closed form (arc model)")
     ax.set_xlabel("t/T")
     ax.set_ylabel(r"$\zeta$ [m]")
     ax.set_title("Vertical motion of the right fin's monitor points")
