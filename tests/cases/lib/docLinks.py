@@ -6,7 +6,8 @@
 
 Usage: docLinks.py TOP
 
-Checks every file git tracks under TOP (text files; binaries are skipped):
+Checks every file git tracks under TOP (text files; binaries are skipped;
+so is this checker with its test, which spell the patterns as data):
   - no reference to files outside the repository: an absolute /work/ path,
     a shared/ folder, the specification's spec/*.md files, or a bare
     cases.md, kinematics.md or metrics.md outside doc/ (those names exist only
@@ -25,8 +26,8 @@ import subprocess
 import sys
 from pathlib import Path
 
-# This checker spells the forbidden patterns itself
-SELF = "tests/cases/lib/docLinks.py"
+# This checker and its test spell the forbidden patterns as data
+SELF = ("tests/cases/lib/docLinks.py", "tests/cases/test_docLinks.sh")
 
 OUTSIDE = [
     (re.compile(r"/work/"), "an absolute /work/ path"),
@@ -99,7 +100,7 @@ def main(top):
     problems = []
     for f in files:
         text = texts[f]
-        if text is None or f == SELF:
+        if text is None or f in SELF:
             continue
         in_doc = f.startswith("doc/")
         for lineno, line in enumerate(text.splitlines(), 1):
