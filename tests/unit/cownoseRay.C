@@ -36,7 +36,7 @@ const std::string fin =
     "type cownoseRay; frequency 1.04; chordLength 0.5; span 0.35;"
     "chordWaves 0.4; thetaMax 65; rootOffset 0.05;";
 
-//- Section curvature of the spec, full amplitude, right fin
+//- Section curvature of doc/kinematics.md, full amplitude, right fin
 scalar curvature(const scalar xi, const scalar t)
 {
     return thetaMax*std::sin(Phi*xi - w*t)/Ls;
