@@ -43,6 +43,7 @@ PY
 EOF
 chmod +x "$dir/bin/fakeSwimSolver"
 export PATH=$dir/bin:$PATH
+cd "$dir"
 
 # Writing a case
 "$sweep" -lambda 2.5 -frequency 2 -dir "$dir" > log.write 2>&1 || { cat log.write >&2; fail "sweep (write)"; }

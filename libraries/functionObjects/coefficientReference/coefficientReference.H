@@ -8,7 +8,7 @@ Class
 
 Description
     The reference force q S_ref of the force coefficients C = F/(q S_ref),
-    one of (spec/metrics.md):
+    one of (doc/metrics.md#force-coefficients):
       - halfRhoU2L2:    1/2 rho U^2 L^2     (robotic-fish paper)
       - rhoU2L2:        rho U^2 L^2         (carangiform IB paper)
       - halfRhoU2Area:  1/2 rho U^2 A       (planform area A)

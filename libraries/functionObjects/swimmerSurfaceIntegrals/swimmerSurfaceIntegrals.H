@@ -12,7 +12,7 @@ Description
     body (rigid parts that only resist); either group may be empty. With
     t = -p n + tau.n the traction on the body (times rho for kinematic
     pressure), e the swimming and l the lateral direction, v_def the
-    deformation velocity of the kinematics model (spec/metrics.md):
+    deformation velocity of the kinematics model (doc/metrics.md#powers):
 
         F_p, F_v    = int -p n.e dS,  int (tau.n).e dS     per group
         F_lat       = int t.l dS

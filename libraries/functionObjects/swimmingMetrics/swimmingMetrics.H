@@ -7,7 +7,7 @@ Namespace
     Foam::swimmingMetrics
 
 Description
-    The swimming-performance formulas of swimFoam (spec/metrics.md), free of
+    The swimming-performance formulas of swimFoam (doc/metrics.md), free of
     any mesh or field so that they are unit tested by hand-computed values:
 
         thrust       T = max(Fp, 0) + max(Fv, 0)

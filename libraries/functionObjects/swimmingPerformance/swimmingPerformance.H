@@ -11,7 +11,7 @@ Group
 
 Description
     Swimming performance of a swimmer moved by the swimmerMotion solver,
-    per time step and per kinematic period, as defined in spec/metrics.md.
+    per time step and per kinematic period, as defined in doc/metrics.md.
 
     Each time step, with e the body's swimming direction, l the lateral
     direction and U the swimming speed along e:
