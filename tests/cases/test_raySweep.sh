@@ -91,3 +91,20 @@ touch "$c5/log.checkMesh"
 [ "$(cat "$c5/sweep.done")" = "not steady after 4 beats (-maxBeats 3)" ] \
     || fail "maxBeats: $(cat "$c5/sweep.done")"
 pass "a done case is skipped; -maxBeats ends a case that is not steady"
+
+# A swimPerf table that cannot be read stops the case (never a restart from
+# zero beats)
+"$sweep" -lambda 10 -frequency 2 -dir "$dir" > /dev/null 2>&1 || fail "sweep (write lambda 10)"
+c10=$dir/lambda10_f2
+foamDictionary "$c10/system/controlDict" -entry application -set fakeSwimSolver > /dev/null
+touch "$c10/log.checkMesh"
+mkdir -p "$c10/postProcessing/swimPerf/0"
+printf '# cycle tStart tEnd U steady\n0 0 0.5 0.5 0\n1 0.5\n2 1 1.5 0.875 0\n' \
+    > "$c10/postProcessing/swimPerf/0/cycles.dat"
+timeout 60 "$sweep" -lambda 10 -frequency 2 -dir "$dir" -run -steady > log.corrupt 2>&1 \
+    || fail "sweep with an unreadable table did not end (or failed as a whole)"
+grep -q "cannot read $c10/postProcessing/swimPerf/\*/cycles.dat" log.corrupt \
+    || fail "unreadable table: $(cat log.corrupt)"
+[ ! -e "$c10/sweep.done" ] && ! ls "$c10"/log.fakeSwimSolver.* > /dev/null 2>&1 \
+    || fail "the case with an unreadable table was run or marked done"
+pass "an unreadable swimPerf table stops its case with the file's name"

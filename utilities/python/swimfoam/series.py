@@ -21,7 +21,8 @@ KEYS = {"cycles.dat": "tEnd", "force.dat": "Time", "moment.dat": "Time"}
 
 def segments(case, name, filename):
     """(start time, path) of <file> in every start-time folder of
-    postProcessing/<name>, in time order."""
+    postProcessing/<name>, in time order. An empty file (a restarted run
+    that has not flushed its first line yet) is no segment."""
     directory = os.path.join(case, "postProcessing", name)
     found = []
     if not os.path.isdir(directory):
@@ -32,7 +33,7 @@ def segments(case, name, filename):
         except ValueError:
             continue
         path = os.path.join(directory, entry, filename)
-        if os.path.isfile(path):
+        if os.path.isfile(path) and os.path.getsize(path) > 0:
             found.append((start, path))
     return sorted(found)
 

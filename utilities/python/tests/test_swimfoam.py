@@ -137,6 +137,22 @@ def test_cycles_joined_by_their_end(tmp_path):
     assert list(cycles["U"]) == [0, 10, 21, 31]
 
 
+def test_unflushed_restart_segment_is_skipped(tmp_path):
+    # a restarted run whose cycles.dat is still empty (nothing flushed yet:
+    # no cycle completed since the restart) adds no rows and is no error
+    case = str(tmp_path)
+    d0 = os.path.join(case, "postProcessing", "swimPerf", "0")
+    d2 = os.path.join(case, "postProcessing", "swimPerf", "2")
+    os.makedirs(d0)
+    os.makedirs(d2)
+    with open(os.path.join(d0, "cycles.dat"), "w") as f:
+        f.write("# cycle tStart tEnd U\n0 0 1 0.1\n1 1 2 0.2\n")
+    open(os.path.join(d2, "cycles.dat"), "w").close()
+    cycles = swimfoam.read_series(case, "swimPerf", "cycles.dat")
+    assert list(cycles["cycle"]) == [0, 1]
+    assert [s for s, _ in swimfoam.segments(case, "swimPerf", "cycles.dat")] == [0]
+
+
 def test_missing_series_names_the_file(tmp_path):
     with pytest.raises(FileNotFoundError, match="swimmerMotion/<time>/body"):
         swimfoam.body_history(str(tmp_path))
