@@ -89,6 +89,60 @@ Foam::sliderLinkChain::angles(const scalar alpha) const
 }
 
 
+Foam::FixedList<Foam::scalar, Foam::sliderLinkChain::maxLinks>
+Foam::sliderLinkChain::angleRates(const scalar alpha) const
+{
+    const scalar L1 = lengths_[0];
+    const scalar L2 = lengths_[1];
+    const scalar beta = angles(alpha)[1];
+
+    // |r1|^2, r1 from the base slider to P1
+    const scalar r1sq = sqr(L1) + sqr(a_) - 2*L1*a_*std::cos(alpha);
+    const scalar betaRate = L1*(L1 - a_*std::cos(alpha))/r1sq;
+
+    // |r2|^2, r2 from the slider on link 1 to P2 (relative to P1)
+    const scalar c = std::cos(beta - alpha);
+    const scalar r2sq = sqr(L2) + sqr(b_) - 2*L2*b_*c;
+    const scalar gammaRate =
+        (sqr(L2)*betaRate + sqr(b_) - L2*b_*c*(1 + betaRate))/r2sq;
+
+    return FixedList<scalar, maxLinks>({1, betaRate, gammaRate});
+}
+
+
+Foam::vector2D Foam::sliderLinkChain::point
+(
+    const scalar alpha,
+    const label k,
+    const scalar u
+) const
+{
+    const scalar theta = angles(alpha)[k];
+    return joints(alpha)[k] + u*vector2D(std::cos(theta), std::sin(theta));
+}
+
+
+Foam::vector2D Foam::sliderLinkChain::pointRate
+(
+    const scalar alpha,
+    const label k,
+    const scalar u
+) const
+{
+    const FixedList<scalar, maxLinks> theta = angles(alpha);
+    const FixedList<scalar, maxLinks> rate = angleRates(alpha);
+
+    // Each link up to k carries the point round by its own rate
+    vector2D v(Zero);
+    for (label i = 0; i <= k; ++i)
+    {
+        const scalar arm = i < k ? lengths_[i] : u;
+        v += arm*rate[i]*vector2D(-std::sin(theta[i]), std::cos(theta[i]));
+    }
+    return v;
+}
+
+
 Foam::List<Foam::vector2D> Foam::sliderLinkChain::joints
 (
     const scalar alpha

@@ -22,6 +22,17 @@ Description
     the fin. The chain closes (the slider lies behind the hinge, along the
     link) while L1 cos(alpha) > a and L2 cos(beta) > b cos(alpha).
 
+    The angles' rates with alpha (the chain's velocity ratios) follow from
+    the same expressions in closed form, with r1 = L1 e(alpha) - a e_h and
+    r2 = L2 e(beta) - b e(alpha) the vectors from the sliders to the hinges:
+
+        dbeta/dalpha  = L1 (L1 - a cos(alpha))/|r1|^2
+        dgamma/dalpha = (L2^2 beta' + b^2 - L2 b cos(beta - alpha)(1 + beta'))
+                       /|r2|^2
+
+    and a point at distance u along link k moves with
+    dP_k/dalpha + u theta_k' (-sin(theta_k), cos(theta_k)).
+
     The area under the chain, from O to its tip, is the sum of the triangle
     under link 1 and the trapezoids under links 2 and 3 (seed 003 Eq. 4).
     Lengths are in any unit (the synthesis works on a unit span).
@@ -109,8 +120,20 @@ public:
         //  the first nLinks are meaningful
         FixedList<scalar, maxLinks> angles(const scalar alpha) const;
 
+        //- d(alpha, beta, gamma)/dalpha at alpha (closed form, see
+        //  Description); only the first nLinks are meaningful
+        FixedList<scalar, maxLinks> angleRates(const scalar alpha) const;
+
         //- The joints O, P1, ... up to the tip (nLinks + 1 points)
         List<vector2D> joints(const scalar alpha) const;
+
+        //- The point at distance u from the start of link k (0-based)
+        vector2D point(const scalar alpha, const label k, const scalar u)
+            const;
+
+        //- Its rate with alpha, d point/dalpha
+        vector2D pointRate(const scalar alpha, const label k, const scalar u)
+            const;
 
         //- Area under the chain (seed 003 Eq. 4, for any number of links)
         scalar area(const scalar alpha) const;

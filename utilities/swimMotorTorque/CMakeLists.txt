@@ -1,0 +1,2 @@
+swim_add_application(swimMotorTorque)
+target_link_libraries(swimMotorTorque PRIVATE swimRobot swimCore)
