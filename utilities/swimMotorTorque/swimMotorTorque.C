@@ -121,7 +121,10 @@ List<mechanismRow> readMechanismTable(const fileName& file)
             << " swimMechanism: run it first)" << exit(FatalError);
     }
 
+    // Column of each name (a name met twice, as S_eq9 in two units, keeps
+    // its first column)
     HashTable<label> column;
+    label nColumns = 0;
     DynamicList<mechanismRow> rows;
     std::string line;
     label lineNo = 0;
@@ -137,10 +140,10 @@ List<mechanismRow> readMechanismTable(const fileName& file)
         {
             std::istringstream tokens(line.substr(1));
             std::string token;
-            label col = 0;
+            nColumns = 0;
             while (tokens >> token)
             {
-                column.set(word(token.substr(0, token.find('['))), col++);
+                column.insert(word(token.substr(0, token.find('['))), nColumns++);
             }
             continue;
         }
@@ -164,12 +167,12 @@ List<mechanismRow> readMechanismTable(const fileName& file)
         {
             x.append(v);
         }
-        if (!values.eof() || x.size() != column.size())
+        if (!values.eof() || x.size() != nColumns)
         {
             FatalErrorInFunction
                 << file << " line " << lineNo << ": mechanism " << name
                 << " has " << x.size() << " columns, the header "
-                << column.size() << exit(FatalError);
+                << nColumns << exit(FatalError);
         }
         auto get = [&](const word& key)
         {

@@ -76,6 +76,7 @@ Foam::regionLoadTable::regionLoadTable(const fileName& file)
 
     DynamicList<region> regions;
     HashTable<label> column;
+    label nColumns = 0;
     bool havePoint = false;
     DynamicList<scalar> times;
     DynamicList<List<scalar>> rows;
@@ -114,17 +115,22 @@ Foam::regionLoadTable::regionLoadTable(const fileName& file)
             }
             else if (line.compare(0, 7, "# time ") == 0)
             {
-                // Column names are the tokens that are not units
+                // Column names are the tokens that are not units ("[N]",
+                // "[N m]")
                 std::istringstream tokens(line.substr(1));
                 std::string token;
-                label col = 0;
+                column.clear();
+                nColumns = 0;
                 while (tokens >> token)
                 {
-                    if (token[0] == '[')
+                    if
+                    (
+                        token.find('[') == std::string::npos
+                     && token.find(']') == std::string::npos
+                    )
                     {
-                        continue;
+                        column.set(word(token), nColumns++);
                     }
-                    column.set(word(token), col++);
                 }
             }
             continue;
@@ -137,11 +143,11 @@ Foam::regionLoadTable::regionLoadTable(const fileName& file)
         {
             row.append(x);
         }
-        if (!values.eof() || row.size() != column.size())
+        if (!values.eof() || row.size() != nColumns)
         {
             FatalErrorInFunction
                 << file << " line " << lineNo << ": expected "
-                << column.size() << " numbers (the header's columns), got "
+                << nColumns << " numbers (the header's columns), got "
                 << "'" << line.substr(0, 60) << "...'" << exit(FatalError);
         }
         if (times.size() && !(row[0] > times.last()))

@@ -92,6 +92,13 @@ Foam::sliderLinkChain::angles(const scalar alpha) const
 Foam::FixedList<Foam::scalar, Foam::sliderLinkChain::maxLinks>
 Foam::sliderLinkChain::angleRates(const scalar alpha) const
 {
+    // Only the links the chain has (the others' offsets are zero)
+    FixedList<scalar, maxLinks> rates({1, 0, 0});
+    if (nLinks_ < 2)
+    {
+        return rates;
+    }
+
     const scalar L1 = lengths_[0];
     const scalar L2 = lengths_[1];
     const scalar beta = angles(alpha)[1];
@@ -99,14 +106,18 @@ Foam::sliderLinkChain::angleRates(const scalar alpha) const
     // |r1|^2, r1 from the base slider to P1
     const scalar r1sq = sqr(L1) + sqr(a_) - 2*L1*a_*std::cos(alpha);
     const scalar betaRate = L1*(L1 - a_*std::cos(alpha))/r1sq;
+    rates[1] = betaRate;
+    if (nLinks_ < 3)
+    {
+        return rates;
+    }
 
     // |r2|^2, r2 from the slider on link 1 to P2 (relative to P1)
     const scalar c = std::cos(beta - alpha);
     const scalar r2sq = sqr(L2) + sqr(b_) - 2*L2*b_*c;
-    const scalar gammaRate =
-        (sqr(L2)*betaRate + sqr(b_) - L2*b_*c*(1 + betaRate))/r2sq;
+    rates[2] = (sqr(L2)*betaRate + sqr(b_) - L2*b_*c*(1 + betaRate))/r2sq;
 
-    return FixedList<scalar, maxLinks>({1, betaRate, gammaRate});
+    return rates;
 }
 
 
