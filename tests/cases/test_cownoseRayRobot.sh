@@ -171,3 +171,93 @@ swimMotorControl > log.fatal 2>&1 && fail "swimMotorControl accepted kpFins -1.4
 grep -q "Keyword 'kpFins'" log.fatal || { cat log.fatal >&2; fail "no 'kpFins' in the error"; }
 mv system/swimMotorControlDict.good system/swimMotorControlDict
 pass "bad input stops: Keyword 'kpFins'"
+
+# Step 5, swimMotorTorque: the back mechanism is a single link, so the
+# virtual work of its regions' loads is their chordwise moment about the
+# root line times dalpha/dpsi whatever the point they are applied at;
+# recomputed here from the stored region loads with an independent
+# four-bar position analysis (numpy, derivatives by differences), with the
+# link's net weight at its middle and its inertia about the root
+[ -s motorTorque.png ] || fail "motorTorque.png missing"
+grep -q "^Verdict: the servo" log.swimMotorTorque || fail "no verdict line in log.swimMotorTorque"
+"$SWIMFOAM_PYTHON" - <<'PY' || fail "swimMotorTorque's back motor against the closed form"
+import math, sys
+import numpy as np
+
+rows = {l.split()[0]: l.split() for l in open("postProcessing/swimMechanism/mechanisms.dat")
+        if not l.startswith("#")}
+b = rows["back"]
+L, phase = float(b[3]), math.radians(float(b[9]))
+r, c, l, d, psi0 = (float(x) for x in b[15:20])
+psi0 = math.radians(psi0)
+assert int(b[2]) == 1
+
+def phi(psi):
+    A = np.stack([r*np.cos(psi), r*np.sin(psi)])
+    w = A - np.array([[d], [0]])
+    D = np.hypot(w[0], w[1])
+    return np.arctan2(w[1], w[0]) + np.arccos((l*l + D*D - c*c)/(2*l*D))
+grid = phi(np.linspace(0, 2*math.pi, 200001))
+mid = 0.5*(grid.min() + grid.max())
+alpha = lambda psi: np.remainder(phi(psi + psi0) - mid + math.pi, 2*math.pi) - math.pi
+
+# the region loads: chordwise moments of the back strip's regions
+head = [x for x in [l for l in open("constant/regionLoads.dat") if l.startswith("# time")][0][1:].split()
+        if "[" not in x and "]" not in x]
+D = np.loadtxt("constant/regionLoads.dat")
+Mxi = sum(D[:, head.index(f"{reg}_{k}_xi")] for reg in ("c2s0", "c2s1") for k in ("Mp", "Mv"))
+
+T = np.loadtxt("postProcessing/swimMotorTorque/torque.dat")
+th = [x for x in [l for l in open("postProcessing/swimMotorTorque/torque.dat")
+                  if l.startswith("# time")][0][1:].split()]
+col = lambda name: T[:, th.index(name)]
+t = T[:, 0]
+omega = 2*math.pi*1.0
+psi = omega*t + phase
+h = 1e-4
+a0, ap, am = alpha(psi), alpha(psi + h), alpha(psi - h)
+rate, curv = (ap - am)/(2*h), (ap - 2*a0 + am)/h**2
+
+m, Ic, g, w = 0.1566, 1.098e-3, -9.81, 0.63
+tauLoad = -np.interp(t, D[:, 0], Mxi)*rate
+tauWeight = -m*w*g*0.5*L*np.cos(a0)*rate
+tauInertia = (Ic + m*(0.5*L)**2)*curv*omega**2*rate
+bad = []
+for name, expect in [("back_tauLoad[Nm]", tauLoad), ("back_tauWeight[Nm]", tauWeight),
+                     ("back_tauInertia[Nm]", tauInertia)]:
+    err = np.abs(col(name) - expect).max()/np.abs(expect).max()
+    print(f"{name}: largest {np.abs(expect).max():.4g} N m, relative difference {err:.2e}")
+    if err > 1e-4:
+        bad.append(name)
+# power = torque x motor speed, and the fin's is the motors' sum
+P = sum(col(f"{n}_tau[Nm]") for n in ("front", "central", "back"))*omega
+if np.abs(P - col("P[W]")).max() > 1e-9*np.abs(P).max():
+    bad.append("fin power")
+if bad:
+    print("differ:", bad)
+    sys.exit(1)
+PY
+pass "back motor's load, weight and inertia torques; fin power"
+
+expectFatalTorque()   # pattern file sed-expression
+{
+    cp "$2" "$2.good"
+    sed -i "$3" "$2"
+    if swimMotorTorque > log.fatal 2>&1; then
+        fail "swimMotorTorque accepted bad input ($3 on $2)"
+    fi
+    grep -q "$1" log.fatal || { cat log.fatal >&2; fail "no '$1' in the error ($3)"; }
+    mv "$2.good" "$2"
+    pass "bad input stops: $1"
+}
+dict=system/swimMotorTorqueDict
+table=postProcessing/swimMechanism/mechanisms.dat
+expectFatalTorque "no region c9s1" $dict 's/(c0s0 c0s1)/(c0s0 c9s1)/'
+expectFatalTorque "does not hold mechanism 'front'" $dict 's/(c0s0 c0s1)/(c1s0 c0s1)/'
+expectFatalTorque "c2s1 .* is carried by no mechanism" $dict 's/(c2s0 c2s1)/(c2s0)/'
+expectFatalTorque "Keyword 'masses'" $dict 's/masses      (0.1566);/masses      (0.1566 0.1);/'
+expectFatalTorque "Keyword 'beatStart'" $dict 's/^beatStart       0.5;/beatStart       1.0;/'
+# lengths that do not add up to the span; a slider beyond its link's reach
+expectFatalTorque "Mechanism 'front': its links add up to" $table '/^front /{s/^front 0.1 2 [^ ]*/front 0.1 2 0.2/}'
+expectFatalTorque "Mechanism 'front' cannot close" $table '/^front /{s/^\(front \([^ ]* \)\{5\}\)[^ ]*/\10.125/}'
+expectFatalTorque "Mechanism 'back': its four-bar .* cannot" $table '/^back /{s/^\(back \([^ ]* \)\{14\}\)[^ ]*/\10.05/}'

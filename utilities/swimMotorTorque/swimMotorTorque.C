@@ -38,7 +38,10 @@ Description
     utilities/scripts/swimPlotMotorTorque plots it (seed 003 Fig. 17).
 
 Usage
-    \b swimMotorTorque [-case dir]
+    \b swimMotorTorque [-case dir] [-loads file]
+
+    -loads gives the region loads file instead of the dictionary's
+    regionLoads (relative to the case, or absolute).
 
     system/swimMotorTorqueDict:
     \verbatim
@@ -312,6 +315,13 @@ int main(int argc, char *argv[])
         " its mechanisms and a CFD run's fin-region loads (seed 003 Fig. 17)"
     );
     argList::noParallel();
+    argList::addOption
+    (
+        "loads",
+        "file",
+        "the region loads (a finRegionLoads regionLoads.dat) instead of the"
+        " dictionary's 'regionLoads'"
+    );
 
     #include "setRootCase.H"
     #include "createTime.H"
@@ -341,7 +351,12 @@ int main(int argc, char *argv[])
 
     auto caseFile = [&](const word& key)
     {
-        fileName file(dict.get<fileName>(key));
+        fileName file
+        (
+            key == "regionLoads" && args.found("loads")
+          ? args.get<fileName>("loads")
+          : dict.get<fileName>(key)
+        );
         file.expand();
         return file.isAbsolute() ? file : runTime.path()/file;
     };
