@@ -612,12 +612,14 @@ int main(int argc, char *argv[])
         }
     }
 
-    // Without the phase shift: each motor's cycle at the first one's phase
+    // Without the phase shift: each motor's cycle at the first one's phase,
+    // tau_i(t - shift_i/omega), as its torque is a function of its own
+    // phase omega t + phase_i
     List<List<scalar>> tauInPhase(nM, List<scalar>(nSamples));
     List<scalar> power(nSamples, Zero), powerInPhase(nSamples, Zero);
     forAll(table, i)
     {
-        const scalar lag = table[i].shift/twoPi*nSamples;
+        const scalar lag = -table[i].shift/twoPi*nSamples;
         for (label s = 0; s < nSamples; ++s)
         {
             tauInPhase[i][s] = periodic(tau[i], s + lag);
