@@ -21,7 +21,13 @@
 #     see no load difference) decay at its real part (envelopes 3-4.5 s and
 #     6-7.5 s, within 15 %); the left-turn gait's steady right-fin errors
 #     are below 2 deg;
-#   - bad input is fatal and names the keyword.
+#   - swimMotorTorque: the single-link back motor's load, weight and
+#     inertia torques against their closed forms (its regions' chordwise
+#     moment about the root times dalpha/dpsi of a numpy four-bar), the
+#     fin's power the motors' sum; a verdict line;
+#   - bad input is fatal and names the keyword (swimMotorTorque: regions
+#     that do not match, lengths that do not add up, a mechanism or a
+#     four-bar that cannot close).
 #------------------------------------------------------------------------------
 . "$(dirname "$0")/lib/common.sh"
 
@@ -148,31 +154,8 @@ if bad:
 PY
 pass "motor control eigenvalue and phase-error decay"
 
-expectFatal()   # pattern sed-expression
-{
-    cp system/swimMechanismDict system/swimMechanismDict.good
-    sed -i "$2" system/swimMechanismDict
-    if swimMechanism > log.fatal 2>&1; then
-        fail "swimMechanism accepted bad input ($2)"
-    fi
-    grep -q "$1" log.fatal || { cat log.fatal >&2; fail "no '$1' in the error ($2)"; }
-    mv system/swimMechanismDict.good system/swimMechanismDict
-    pass "bad input stops: $1"
-}
-expectFatal "Keyword 'links'" 's/links 3;/links 4;/'
-expectFatal "Keyword 'groundLength'" 's/groundLength    0.04;/groundLength    -0.04;/'
-expectFatal "Keyword 'fin'" 's/^fin             right;/fin             middle;/'
-expectFatal "Keyword 'samples'" 's/^samples         72;/samples         3;/'
-expectFatal "errorMeasure" 's/^errorMeasure    enclosedArea;/errorMeasure    volume;/'
-
-cp system/swimMotorControlDict system/swimMotorControlDict.good
-sed -i 's/kpFins          1.47;/kpFins          -1.47;/' system/swimMotorControlDict
-swimMotorControl > log.fatal 2>&1 && fail "swimMotorControl accepted kpFins -1.47"
-grep -q "Keyword 'kpFins'" log.fatal || { cat log.fatal >&2; fail "no 'kpFins' in the error"; }
-mv system/swimMotorControlDict.good system/swimMotorControlDict
-pass "bad input stops: Keyword 'kpFins'"
-
-# Step 5, swimMotorTorque: the back mechanism is a single link, so the
+# Step 4 (README), swimMotorTorque, before the bad-input runs of
+# swimMechanism below rewrite its table: the back mechanism is a single link, so the
 # virtual work of its regions' loads is their chordwise moment about the
 # root line times dalpha/dpsi whatever the point they are applied at;
 # recomputed here from the stored region loads with an independent
@@ -196,7 +179,8 @@ def phi(psi):
     A = np.stack([r*np.cos(psi), r*np.sin(psi)])
     w = A - np.array([[d], [0]])
     D = np.hypot(w[0], w[1])
-    return np.arctan2(w[1], w[0]) + np.arccos((l*l + D*D - c*c)/(2*l*D))
+    # in [0, 2 pi): the rocker swings about pi, where atan2 would wrap
+    return np.mod(np.arctan2(w[1], w[0]) + np.arccos((l*l + D*D - c*c)/(2*l*D)), 2*math.pi)
 grid = phi(np.linspace(0, 2*math.pi, 200001))
 mid = 0.5*(grid.min() + grid.max())
 alpha = lambda psi: np.remainder(phi(psi + psi0) - mid + math.pi, 2*math.pi) - math.pi
@@ -261,3 +245,28 @@ expectFatalTorque "Keyword 'beatStart'" $dict 's/^beatStart       0.5;/beatStart
 expectFatalTorque "Mechanism 'front': its links add up to" $table '/^front /{s/^front 0.1 2 [^ ]*/front 0.1 2 0.2/}'
 expectFatalTorque "Mechanism 'front' cannot close" $table '/^front /{s/^\(front \([^ ]* \)\{5\}\)[^ ]*/\10.125/}'
 expectFatalTorque "Mechanism 'back': its four-bar .* cannot" $table '/^back /{s/^\(back \([^ ]* \)\{14\}\)[^ ]*/\10.05/}'
+
+expectFatal()   # pattern sed-expression
+{
+    cp system/swimMechanismDict system/swimMechanismDict.good
+    sed -i "$2" system/swimMechanismDict
+    if swimMechanism > log.fatal 2>&1; then
+        fail "swimMechanism accepted bad input ($2)"
+    fi
+    grep -q "$1" log.fatal || { cat log.fatal >&2; fail "no '$1' in the error ($2)"; }
+    mv system/swimMechanismDict.good system/swimMechanismDict
+    pass "bad input stops: $1"
+}
+expectFatal "Keyword 'links'" 's/links 3;/links 4;/'
+expectFatal "Keyword 'groundLength'" 's/groundLength    0.04;/groundLength    -0.04;/'
+expectFatal "Keyword 'fin'" 's/^fin             right;/fin             middle;/'
+expectFatal "Keyword 'samples'" 's/^samples         72;/samples         3;/'
+expectFatal "errorMeasure" 's/^errorMeasure    enclosedArea;/errorMeasure    volume;/'
+
+cp system/swimMotorControlDict system/swimMotorControlDict.good
+sed -i 's/kpFins          1.47;/kpFins          -1.47;/' system/swimMotorControlDict
+swimMotorControl > log.fatal 2>&1 && fail "swimMotorControl accepted kpFins -1.47"
+grep -q "Keyword 'kpFins'" log.fatal || { cat log.fatal >&2; fail "no 'kpFins' in the error"; }
+mv system/swimMotorControlDict.good system/swimMotorControlDict
+pass "bad input stops: Keyword 'kpFins'"
+
