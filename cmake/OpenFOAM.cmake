@@ -4,6 +4,10 @@
 #   FOAM_SRC     OpenFOAM's src/ with lnInclude directories (from the environment
 #                of a sourced OpenFOAM, or SWIMFOAM_FOAM_SRC set by etc/bashrc)
 #   FOAM_LIBBIN  directory holding libOpenFOAM.so (default /usr/lib, Debian)
+#   FOAM_APP     OpenFOAM's applications/ sources, whose stock solver files a
+#                derived solver includes (from the environment: a sourced
+#                OpenFOAM, or etc/bashrc once etc/install-dependencies has
+#                unpacked the tree; else beside FOAM_SRC)
 
 if(DEFINED ENV{FOAM_SRC})
     set(FOAM_SRC $ENV{FOAM_SRC} CACHE PATH "OpenFOAM src directory")
@@ -21,7 +25,13 @@ if(DEFINED ENV{FOAM_LIBBIN})
 else()
     set(FOAM_LIBBIN /usr/lib CACHE PATH "OpenFOAM library directory")
 endif()
-message(STATUS "OpenFOAM headers: ${FOAM_SRC}; libraries: ${FOAM_LIBBIN}")
+if(DEFINED ENV{FOAM_APP})
+    set(FOAM_APP $ENV{FOAM_APP} CACHE PATH "OpenFOAM applications directory")
+else()
+    get_filename_component(_foamApp ${FOAM_SRC}/../applications ABSOLUTE)
+    set(FOAM_APP ${_foamApp} CACHE PATH "OpenFOAM applications directory")
+endif()
+message(STATUS "OpenFOAM headers: ${FOAM_SRC}; libraries: ${FOAM_LIBBIN}; applications: ${FOAM_APP}")
 
 add_library(OpenFOAMFlags INTERFACE)
 target_compile_definitions(OpenFOAMFlags INTERFACE

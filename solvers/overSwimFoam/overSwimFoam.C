@@ -14,18 +14,23 @@ Description
     (dynamicOversetFvMesh) for swimmers moved by swimmerMotion, with strong
     coupling of the free-swimming body and the flow.
 
-    Flow: incompressible::turbulenceModel (laminar, RAS or LES),
-    singlePhaseTransportModel, fvOptions sources and constraints (OpenFOAM
-    v1912 has no fvConstraints: constraints are fvOptions too), no MRF.
-    Overset: hole cells are masked out of the equations and of the fluxes
-    (cellMask, interpolatedCells, face masks), rAU is interpolated to the
-    fringe, optional flux balance over the fringe (oversetAdjustPhi) and
-    optional flux correction of the moved mesh (correctPhi, one pcorr
-    reference per overset region), ddtCorr on the faces that were not holes.
-    Time step: adjustTimeStep on the larger of the Courant numbers of the
-    flow relative to the mesh and of the mesh motion, over non-hole cells.
-    Restarts continue an uninterrupted run: the old-time fields of the first
-    step are those read, not those after its first mesh motion.
+    The flow equations are v1912's overPimpleDyMFoam's, included from
+    OpenFOAM's applications/ sources unchanged (createFields.H, UEqn.H,
+    pEqn.H, correctPhi.H, continuityErrs.H, createControls.H,
+    readControls.H): incompressible::turbulenceModel (laminar, RAS or LES),
+    singlePhaseTransportModel, fvOptions (v1912 has no fvConstraints), MRF
+    zones; hole cells masked out of the equations and fluxes, rAU
+    interpolated to the fringe, the stock PIMPLE switches below. As in
+    overPimpleDyMFoam, the fields H, rAU, HbyA and phiHbyA are written with
+    every time directory. What overSwimFoam changes is its own:
+      - the mesh moves in the PIMPLE loop, with the body coupling
+        (bodyCoupling, overSwimMoveMesh.H), not once before it;
+      - the time step follows the larger of the Courant numbers of the flow
+        relative to the mesh and of the mesh motion (over non-hole cells);
+      - restarts continue an uninterrupted run: the old-time fields of the
+        first step are those read, not those after its first mesh motion;
+      - correctPhi needs no fluxRequired entry for pcorr, and
+        oversetAdjustPhi is re-read at run time like the other switches.
 
     Beyond overPimpleDyMFoam, which moves the mesh once per time step (an
     explicit, staggered coupling that is unstable for bodies light compared
@@ -64,6 +69,7 @@ Usage
         oversetAdjustPhi        false;  // default false
         correctPhi              false;  // default false (needs pcorr solver)
         checkMeshCourantNo      false;  // default false
+        massFluxInterpolation   false;  // default false
     }
     // Outer correctors on overset meshes need pressure relaxation (they
     // diverge without it, with overPimpleDyMFoam too); none in the last
@@ -100,6 +106,9 @@ Usage
 #include "cellCellStencilObject.H"
 #include "zeroGradientFvPatchFields.H"
 #include "localMin.H"
+#include "interpolationCellPoint.H"
+#include "transform.H"
+#include "fvMeshSubset.H"
 #include "oversetAdjustPhi.H"
 #include "bodyCoupling.H"
 
@@ -184,8 +193,13 @@ int main(int argc, char *argv[])
     Uf.oldTime();
     cellMask.oldTime();
 
+    #include "createMRF.H"
     #include "createFvOptions.H"
     #include "createControls.H"
+
+    // correctPhi may be switched on at run time: its pcorr flux is always
+    // available, with or without a fluxRequired entry in fvSchemes
+    mesh.setFluxRequired("pcorr");
 
     bodyCoupling coupling(mesh, pimple);
 
@@ -201,6 +215,8 @@ int main(int argc, char *argv[])
     while (runTime.run())
     {
         #include "readControls.H"
+        // Not re-read by the stock readControls.H
+        adjustFringe = pimple.dict().getOrDefault("oversetAdjustPhi", false);
         coupling.read();
 
         CoNum = courantNumber(phi, cellMask);
@@ -216,7 +232,7 @@ int main(int argc, char *argv[])
         {
             if (coupling.moveMesh())
             {
-                #include "moveMesh.H"
+                #include "overSwimMoveMesh.H"
                 coupling.checkBodies();
             }
 

@@ -9,6 +9,13 @@ Description
     Called more than once per time step, it always starts from the mesh of
     the previous time step: the mesh flux and the old volumes refer to it.
 
+    What differs from overPimpleDyMFoam's mesh update (inline in its time
+    loop, once per step): the boundary faces of Uf take the boundary
+    velocity of the moved mesh (stock keeps the previous step's, so a moved
+    wall's flux lags one step), and the flux correction (the stock
+    correctPhi.H, included unchanged) comes before the hole faces are
+    masked, so that no flux is left on them.
+
 \*---------------------------------------------------------------------------*/
 
 mesh.update();
@@ -36,6 +43,7 @@ if (mesh.changing())
 
     if (correctPhi)
     {
+        // overPimpleDyMFoam's (per-region pcorr references)
         #include "correctPhi.H"
     }
 
