@@ -123,38 +123,6 @@ void Foam::swimmerMotion::checkBodyPatches
 }
 
 
-void Foam::swimmerMotion::readBodyState()
-{
-    IOobject io
-    (
-        "swimmerBodyState",
-        time().timeName(),
-        "uniform",
-        mesh(),
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-
-    if (io.typeHeaderOk<IOdictionary>(true))
-    {
-        const IOdictionary dict(io);
-        body_->readState(dict, time().value());
-        Info<< typeName << ": body state read from " << io.objectPath()
-            << endl;
-    }
-    else if (time().value() != 0)
-    {
-        FatalErrorInFunction
-            << "Restart at time " << time().timeName() << " needs the body"
-            << " state " << io.objectPath() << ", which is missing or"
-            << " unreadable. It is written with every time directory; restart"
-            << " from a time that has it (a fresh start is only at time 0)."
-            << exit(FatalError);
-    }
-}
-
-
 bool Foam::swimmerMotion::updateForces() const
 {
     const fvMesh& fvm = refCast<const fvMesh>(mesh());
@@ -181,36 +149,10 @@ Foam::scalar Foam::swimmerMotion::fluidForce() const
 void Foam::swimmerMotion::writeBodyRow(const scalar t) const
 {
     lastRowTimeIndex_ = lastTimeIndex_;
-    if (!Pstream::master() || !forces_)
+    if (forces_)
     {
-        return;
+        history_.write(t, *body_, *forces_);
     }
-    if (!bodyFile_)
-    {
-        const fileName dir
-        (
-            time().globalPath()/"postProcessing"/typeName
-           /time().timeName(time().startTime().value())
-        );
-        mkDir(dir);
-        bodyFile_.reset(new OFstream(dir/"body.dat"));
-        OFstream& os = *bodyFile_;
-        os.precision(12);
-        os  << "# swimmerMotion body history; forces and motion along the"
-            << " swimming direction " << body_->direction() << nl
-            << "# time [s]  position [m]  speed [m/s]  acceleration [m/s^2]"
-            << "  Fpressure [N]  Fviscous [N]  F [N]  couplingIterations"
-            << "  couplingResidual [m/s^2]" << nl;
-    }
-    const vector& e = body_->direction();
-    OFstream& os = *bodyFile_;
-    os  << t << ' ' << body_->position() << ' '
-        << body_->speed() << ' ' << body_->acceleration() << ' '
-        << (forces_->pressureForce() & e) << ' '
-        << (forces_->viscousForce() & e) << ' '
-        << (forces_->total() & e) << ' '
-        << body_->couplingIterations() << ' '
-        << body_->couplingResidual() << endl;
 }
 
 
@@ -250,7 +192,8 @@ Foam::swimmerMotion::swimmerMotion
     lastTimeIndex_(-1),
     lastTime_(0),
     lastRowTimeIndex_(-1),
-    bodyFile_(),
+    history_(mesh, coeffDict()),
+    state_(),
     planeNormal_(Zero),
     inversionCheck_(),
     containmentCheck_(),
@@ -309,7 +252,7 @@ Foam::swimmerMotion::swimmerMotion
 
     if (body_->hasState())
     {
-        readBodyState();
+        state_.reset(new swimmerBodyState(mesh, *body_));
     }
 
     if (coeffDict().getOrDefault<bool>("checkCells", true))
@@ -491,25 +434,6 @@ bool Foam::swimmerMotion::writeObject
         writeBodyRow(lastTime_);
     }
 
-    if (body_->hasState())
-    {
-        const IOobject io
-        (
-            "swimmerBodyState",
-            time().timeName(),
-            "uniform",
-            mesh(),
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        );
-        mkDir(io.path());
-        OFstream os(io.objectPath());
-        io.writeHeader(os, IOdictionary::typeName);
-        body_->writeState(os);
-        IOobject::writeEndDivider(os);
-        return os.good();
-    }
     return true;
 }
 

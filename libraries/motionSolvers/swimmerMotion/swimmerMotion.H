@@ -27,10 +27,12 @@ Description
     patches (pressure and viscous, swimForces) and updates the body with
     them: once per time step under overPimpleDyMFoam (explicit coupling),
     once per outer corrector under overSwimFoam (strong coupling). The body history is
-    written to postProcessing/swimmerMotion/<startTime>/body.dat, the body
-    state into every time directory (uniform/swimmerBodyState); a restart
-    from a time without that state, or from a time directory left half
-    written (restartTimeCheck), is an error.
+    written to postProcessing/swimmerMotion/<startTime>/body.dat
+    (bodyHistory, through functionObjects::writeFile), the body state into
+    every time directory (uniform/swimmerBodyState, written by OpenFOAM's
+    time-write machinery in the case's format, compression and file
+    handler); a restart from a time without that state, or from a time
+    directory left half written (restartTimeCheck), is an error.
 
     Before the mesh is moved, every cell with a moved point is checked for
     inversion; a
@@ -112,7 +114,8 @@ SourceFiles
 #include "bodyMotion.H"
 #include "bodyDivergenceCheck.H"
 #include "swimForces.H"
-#include "OFstream.H"
+#include "bodyHistory.H"
+#include "swimmerBodyState.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -161,8 +164,11 @@ class swimmerMotion
         //- Time index of the last row of the body history
         mutable label lastRowTimeIndex_;
 
-        //- Body history file (master)
-        mutable autoPtr<OFstream> bodyFile_;
+        //- Body history (body.dat)
+        mutable bodyHistory history_;
+
+        //- Restart record of a body with a dynamic state (else empty)
+        autoPtr<swimmerBodyState> state_;
 
         //- Normal of a 2D mesh's plane (zero for 3D meshes)
         vector planeNormal_;
@@ -195,9 +201,6 @@ class swimmerMotion
             const dictionary& dict,
             const labelList& cells
         ) const;
-
-        //- Read the body state of a restart (an error if it is missing)
-        void readBodyState();
 
         //- Integrate the fluid force of the current fields; false if the
         //  fields do not exist (mesh-only applications such as moveMesh)
@@ -279,7 +282,8 @@ public:
         //- Topology changes would invalidate points0: not supported
         virtual void updateMesh(const mapPolyMesh&);
 
-        //- Write the body state into the time directory
+        //- Complete the body history's row of this step at a write (the
+        //  body state is written by the registry: swimmerBodyState)
         virtual bool writeObject
         (
             IOstream::streamFormat fmt,

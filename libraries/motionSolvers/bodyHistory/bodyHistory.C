@@ -1,0 +1,106 @@
+/*---------------------------------------------------------------------------*\
+  swimFoam: bio-inspired swimmer simulation on OpenFOAM
+  Copyright (C) 2026 swimFoam developers
+  License: GPL-3.0-or-later (see LICENSE)
+\*---------------------------------------------------------------------------*/
+
+#include "bodyHistory.H"
+#include "bodyMotion.H"
+#include "swimForces.H"
+#include "kinematicsInput.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::bodyHistory::open(const bodyMotion& body)
+{
+    filePtr_ = createFile(fileName_);
+    OFstream& os = file();
+
+    OStringStream direction;
+    direction << body.direction();
+    writeHeader
+    (
+        os,
+        "swimmerMotion body history; forces and motion along the swimming"
+        " direction " + direction.str()
+    );
+    writeCommented(os, "time [s]");
+    for
+    (
+        const char* column :
+        {
+            "position [m]", "speed [m/s]", "acceleration [m/s^2]",
+            "Fpressure [N]", "Fviscous [N]", "F [N]", "couplingIterations",
+            "couplingResidual [m/s^2]"
+        }
+    )
+    {
+        writeTabbed(os, column);
+    }
+    os  << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::bodyHistory::bodyHistory
+(
+    const objectRegistry& mesh,
+    const dictionary& dict
+)
+:
+    functionObjects::writeFile(mesh, "swimmerMotion", "body")
+{
+    read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::bodyHistory::read(const dictionary& dict)
+{
+    // writeFile's: master only, writeToFile, useUserTime
+    writeFile::read(dict);
+
+    // A restart's rows are compared with those of the uninterrupted run:
+    // more digits than writeFile's default (the case's writePrecision)
+    writePrecision_ =
+        dict.found("writePrecision")
+      ? kinematicsInput::readCount(dict, "writePrecision", 1)
+      : 12;
+    return true;
+}
+
+
+void Foam::bodyHistory::write
+(
+    const scalar t,
+    const bodyMotion& body,
+    const swimForces& forces
+)
+{
+    if (!writeToFile())
+    {
+        return;
+    }
+    if (!filePtr_)
+    {
+        open(body);
+    }
+
+    const vector& e = body.direction();
+    OFstream& os = file();
+    os  << setw(charWidth()) << t
+        << tab << setw(charWidth()) << body.position()
+        << tab << setw(charWidth()) << body.speed()
+        << tab << setw(charWidth()) << body.acceleration()
+        << tab << setw(charWidth()) << (forces.pressureForce() & e)
+        << tab << setw(charWidth()) << (forces.viscousForce() & e)
+        << tab << setw(charWidth()) << (forces.total() & e)
+        << tab << setw(charWidth()) << body.couplingIterations()
+        << tab << setw(charWidth()) << body.couplingResidual()
+        << endl;
+}
+
+
+// ************************************************************************* //
