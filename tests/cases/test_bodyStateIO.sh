@@ -3,11 +3,13 @@
 # are written through OpenFOAM's I/O (swimmerBodyState, bodyHistory), so a
 # restart is exact with every output setting: tests/cases/motionBox
 # (pimpleFoam, 10 steps, written at 0.05 and 0.1) with a surge body on a
-# spring-damper, 0.05 + restart + 0.05 against the uninterrupted 0.1:
+# spring-damper, 0.05 + restart + 0.05 against the uninterrupted 0.1 (and
+# a rerun from 0 replaces body.dat):
 #  (a) writeFormat binary; writeCompression on (v1912 writes binary
 #      uncompressed then: Time disables compression of binary output, with
 #      a warning); the restart's points, U and body state at 0.1 are those
 #      of the uninterrupted run bit for bit, its body.dat rows too;
+#      without the state file, the restart stops naming it;
 #  (b) writeFormat ascii; writeCompression on: every file of 0.05, the body
 #      state too, is .gz, and the restart is exact as in (a);
 #  (c) -fileHandler collated, decomposed on 2 ranks: the state is one file
@@ -53,6 +55,18 @@ run pimpleFoam
 [ -f 0.1/uniform/swimmerBodyState ] || fail "no body state at 0.1"
 grep -q "body x" log.pimpleFoam || fail "the surge body did not move"
 
+# A second run from the same start time replaces body.dat (the readers'
+# file), rather than leaving it stale beside a body_0.dat
+rm -rf "$WORK/bodyStateRerun" && cp -r "$straight" "$WORK/bodyStateRerun"
+cd "$WORK/bodyStateRerun"
+setControl "startFrom startTime" "endTime 0.05"
+LOGSUFFIX=.rerun run pimpleFoam
+[ "$(ls postProcessing/swimmerMotion/0)" = "body.dat" ] \
+    || fail "rerun: postProcessing/swimmerMotion/0 holds $(ls postProcessing/swimmerMotion/0)"
+[ "$(grep -vc "^#" postProcessing/swimmerMotion/0/body.dat)" -eq 5 ] \
+    || fail "rerun: body.dat does not hold the rerun's 5 rows"
+cd "$straight"
+
 # (a) binary (+ compression on, which v1912 disables for binary)
 prepareCase bodyStateBinary
 setControl "writeFormat binary" "writeCompression on" "endTime 0.05"
@@ -63,6 +77,14 @@ grep -aq "^ *format *binary;" 0.05/uniform/swimmerBodyState || fail "(a) body st
 grep -aq "^ *format *binary;" 0.05/U || fail "(a) U not written in binary"
 # The restart reads binary and writes ascii, to compare with the straight run
 setControl "writeFormat ascii" "writeCompression off" "endTime 0.1"
+# Without its state the restart stops, naming the file (never the
+# dictionary's initial state in silence)
+mv 0.05/uniform/swimmerBodyState "$WORK/bodyStateBinary.state"
+if pimpleFoam > log.pimpleFoam.noState 2>&1; then fail "(a) restarted without the body state"; fi
+grep -q "Restart at time 0.05 needs the body state .*0.05/uniform/swimmerBodyState" log.pimpleFoam.noState \
+    || { tail -20 log.pimpleFoam.noState >&2; fail "(a) no message naming the missing body state"; }
+[ ! -d 0.055 ] && [ ! -d 0.06 ] || fail "(a) the run without the body state went on"
+mv "$WORK/bodyStateBinary.state" 0.05/uniform/swimmerBodyState
 LOGSUFFIX=.restart run pimpleFoam
 grep -q "body state read from .*0.05/uniform/swimmerBodyState" log.pimpleFoam.restart \
     || fail "(a) the restart did not read the binary body state"
@@ -90,12 +112,7 @@ pass "(b) compressed: every file .gz, restart exact"
 # (c) collated on 2 ranks: uninterrupted, then 0.05 + restart
 prepareCase bodyStateCollated
 collated=$PWD
-cat > system/decomposeParDict <<'DICT'
-FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
-numberOfSubdomains 2;
-method simple;
-coeffs { n (2 1 1); }
-DICT
+simpleDecomposition 2 "(2 1 1)"
 run decomposePar -fileHandler collated
 mpirun -np 2 pimpleFoam -parallel -fileHandler collated > log.pimpleFoam.collated 2>&1 \
     || { tail -20 log.pimpleFoam.collated >&2; fail "(c) collated run"; }

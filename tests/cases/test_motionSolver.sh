@@ -41,12 +41,7 @@ freshCase "$src" motionBoxParallel
 run blockMesh
 run topoSet
 run createBaffles -overwrite
-cat > system/decomposeParDict <<'DICT'
-FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
-numberOfSubdomains 2;
-method simple;
-coeffs { n (2 1 1); }
-DICT
+simpleDecomposition 2 "(2 1 1)"
 runDecomposed pimpleFoam
 run reconstructPar -latestTime
 "$SWIMFOAM_PYTHON" - <<PY || fail "parallel points differ"

@@ -144,12 +144,7 @@ pass "restart continues the uninterrupted run"
 prepareCase surgeOverset1Parallel
 foamDictionary system/controlDict -entry endTime -set 0.1875 >/dev/null
 foamDictionary system/controlDict -entry writeInterval -set 3 >/dev/null
-cat > system/decomposeParDict <<'DICT'
-FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
-numberOfSubdomains 2;
-method simple;
-coeffs { n (2 1 1); }
-DICT
+simpleDecomposition 2 "(2 1 1)"
 runDecomposed overSwimFoam
 "$SWIMFOAM_PYTHON" - "$straight" <<'PY' || fail "decomposed body differs from serial"
 import sys

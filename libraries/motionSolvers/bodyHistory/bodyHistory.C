@@ -8,13 +8,22 @@
 #include "bodyMotion.H"
 #include "swimForces.H"
 #include "kinematicsInput.H"
+#include "Time.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::bodyHistory::open(const bodyMotion& body)
 {
-    filePtr_ = createFile(fileName_);
-    OFstream& os = file();
+    // writeFile's folder of the start time, but not createFile's renaming
+    // of a file already there (to body_<startTime>.dat): the readers take
+    // body.dat, which a run from the same start time replaces, as before
+    const scalar startTime =
+        useUserTime_ ? fileObr_.time().timeToUserTime(startTime_) : startTime_;
+    const fileName dir(baseFileDir()/prefix_/Time::timeName(startTime));
+    mkDir(dir);
+    filePtr_.reset(new OFstream(dir/(fileName_ + ".dat")));
+    initStream(*filePtr_);
+    OFstream& os = *filePtr_;
 
     OStringStream direction;
     direction << body.direction();

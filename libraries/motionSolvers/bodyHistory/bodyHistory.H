@@ -12,9 +12,9 @@ Description
 
         postProcessing/swimmerMotion/<startTime>/body.dat
 
-    (a restart begins a new segment in the folder of its start time; as
-    with OpenFOAM's function objects, a file already there is kept and the
-    new one is named body_<startTime>.dat). A comment line gives the
+    (a restart begins a new segment in the folder of its start time; a run
+    from the same start time replaces the file there, so that body.dat is
+    never a stale one). A comment line gives the
     swimming direction e, the last comment line names the columns, with
     their units in brackets:
 

@@ -34,6 +34,17 @@ setControl() {
     done
 }
 
+# simpleDecomposition N "(NX NY NZ)" : system/decomposeParDict for N ranks,
+# method simple (Debian's scotch is a stub)
+simpleDecomposition() {
+    cat > system/decomposeParDict <<DICT
+FoamFile { version 2.0; format ascii; class dictionary; object decomposeParDict; }
+numberOfSubdomains $1;
+method simple;
+coeffs { n $2; }
+DICT
+}
+
 # runDecomposed APP [ARGS] : decomposePar, then APP on the ranks of
 # system/decomposeParDict, log in log.APP.parallel
 runDecomposed() {
