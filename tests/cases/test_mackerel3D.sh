@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# Seed 002's tethered 3D mackerel (tethered/mackerel3D: fishBody STL,
+# snappyHexMesh overset block merged into the still background, laminar)
+# meshed at St = 0.6, Re = 300 and run for three fixed steps: the mesh is
+# valid before and after the motion; the body swimGeometry wrote and the
+# body the mesh cut out hold the volume of the fishBody outline's closed
+# form; Allrun's inflow and viscosity give Re = U L/nu = 300 and its
+# frequency St = f A/U = 0.6 with the envelope's tail excursion; every point
+# of the body's surface sits where the closed-form body wave (seed 002 Eqs.
+# 9-10, an independent implementation) puts it; the impulsively started
+# body feels a drag-type force (pressure and viscous parts both resisting).
+. "$(dirname "$0")/lib/common.sh"
+tutorial="$SWIM_TOP/tutorials/tethered/mackerel3D"
+steps=3
+dt=0.002
+
+freshCase "$tutorial" mackerel3D
+./Allclean > /dev/null
+./Allrun -meshOnly -St 0.6 -Re 300 > log.Allrun 2>&1 \
+    || { tail log.Allrun; fail "mesh generation"; }
+grep -q "Mesh OK" log.checkMesh || fail "checkMesh of the merged mesh"
+cells=$(sed -n 's/^ *cells: *//p' log.checkMesh)
+pass "mesh: $cells cells; checkMesh OK"
+
+"$SWIMFOAM_PYTHON" - <<'PY' || fail "body volume, Re or St"
+import math, re, fishoutline, swimfoam
+log = open("log.checkMesh").read()
+total = float(re.search(r"Total volume = ([-0-9.e+]+?)\.?\s", log).group(1))
+stl = float(re.search(r"volume ([-0-9.e+]+) m\^3", open("log.swimGeometry").read()).group(1))
+V = fishoutline.volume(1, 0.1, 0.2, 0.8, 0.2, 0.02)
+n = 32
+polygon = n/(2*math.pi)*math.sin(2*math.pi/n)
+background = 7*1*2
+block = 1.344*0.32*0.384
+cut = background + block - total
+print(f"fishBody volume: closed form {V:.6e} m^3, STL {stl:.6e} "
+      f"({stl/(V*polygon) - 1:+.2e} against the polygon sections), "
+      f"cut out of the mesh {cut:.6e} ({cut/V - 1:+.2%})")
+assert abs(stl/(V*polygon) - 1) < 1e-3
+assert abs(cut/V - 1) < 0.03
+
+# Re and St from the case's own files
+nu = swimfoam.scalar("constant/transportProperties", "nu")
+inlet = open("0/U").read()
+U = float(re.search(r"inlet\s*\{[^}]*value\s+uniform\s+\(([-0-9.e+]+)", inlet).group(1))
+kin = "swimmerMotionCoeffs/kinematics/"
+L = swimfoam.scalar("constant/dynamicMeshDict", kin + "length")
+f = swimfoam.scalar("constant/dynamicMeshDict", kin + "frequency")
+A = 2*L*(0.02 - 0.08 + 0.16)
+print(f"U = {U} m/s, L = {L} m, nu = {nu:.6g} m^2/s: Re = {U*L/nu:.6g}; "
+      f"f = {f} Hz: St = f A/U = {f*A/U:.6g}")
+# foamDictionary -set writes 6 significant digits (nu = 0.00333333)
+assert abs(U*L/nu/300 - 1) < 1e-5 and abs(f*A/U/0.6 - 1) < 1e-5
+PY
+pass "body volume against the fishBody closed form; Re = 300, St = 0.6"
+
+setControl "adjustTimeStep no" "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" \
+           "writeControl timeStep" "writeInterval $steps" "writePrecision 17" \
+           "writeFormat ascii"
+solver=$(foamDictionary -entry application -value system/controlDict)
+run "$solver"
+end=$(ls -d 0.[0-9]* | sort -g | tail -1)
+
+LOGSUFFIX=.moved run checkMesh -time "$end"
+grep -q "Mesh OK" log.checkMesh.moved || fail "checkMesh of the moved mesh at $end"
+pass "moved mesh at t = $end: checkMesh OK"
+
+run surfaceMeshExtract -patches '(fish)' -latestTime fishEnd.obj
+"$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "forces or body surface wrong"
+import sys, math, numpy as np, foamio, swimfoam, fishoutline
+end = sys.argv[1]
+t = float(end)
+perf = swimfoam.read_series(".", "swimPerf", "swimmingPerformance.dat")
+assert perf.rows() >= 3 and np.isfinite(perf.array()).all(), "non-finite performance history"
+last = perf.last()
+print(f"t = {last['time']:g}: F = {last['F']:.4e} N/(kg/m^3) (pressure {last['Fp']:.4e}, "
+      f"viscous {last['Fv']:.4e})")
+# The impulsive start: the water resists, both parts along -e
+assert last["F"] < 0 and last["Fp"] < 0 and last["Fv"] < 0
+
+X0 = foamio.read_vector_list("constant/polyMesh/points")
+P = foamio.read_vector_list(f"{end}/polyMesh/points")
+label = {tuple(p): i for i, p in enumerate(P)}
+S = np.array([[float(v) for v in l.split()[1:4]]
+              for l in open("fishEnd.obj") if l.startswith("v ")])
+idx = np.array([label[tuple(p)] for p in S])
+X, P = X0[idx], P[idx]
+f = 3.0                 # 5 St
+Tr = 1/f                # the cosine ramp over one period
+r = 0.5*(1 - math.cos(math.pi*t/Tr))
+h = fishoutline.lateral_shift(X[:, 0], t, 1, 0.95, f, (0.02, -0.08, 0.16), r)
+D = np.zeros_like(X)
+D[:, 1] = h
+err = np.abs(P - (X + D)).max()
+tail = X[:, 0] > 0.9999
+print(f"body surface: {len(X)} points; tail displacement {h[tail].mean():.6e} m "
+      f"(r = {r:.5f}); max |moved - closed form| = {err:.2e} m")
+assert np.abs(h).max() > 1e-5, "body hardly moved"
+assert err < 1e-9
+PY
+pass "drag-type start; body surface = closed-form body wave"
