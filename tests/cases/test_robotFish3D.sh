@@ -89,6 +89,7 @@ PY
 pass "body state finite; robot surface = closed-form body wave + surge displacement"
 
 # The inlet's velocity: the counterflow asked for
-inlet=$(foamDictionary -entry boundaryField/inlet/value -value "$end/U")
-[ "$inlet" = "uniform (0.05 0 0)" ] || fail "inlet velocity '$inlet', not uniform (0.05 0 0)"
-pass "counterflow: inlet $inlet m/s"
+inlet=$(foamDictionary -entry boundaryField/inlet/value -value "$end/U" \
+        | tr -d '()' | awk '$1 == "uniform" {print $2, $3, $4}')
+[ "$inlet" = "0.05 0 0" ] || fail "inlet velocity '$inlet', not (0.05 0 0)"
+pass "counterflow: inlet ($inlet) m/s"
