@@ -99,3 +99,63 @@ assert np.abs(h).max() > 1e-5, "body hardly moved"
 assert err < 1e-9
 PY
 pass "drag-type start; body surface = closed-form body wave"
+
+# The sweep's summary on a synthetic sweep: St* and the values at St* by
+# linear interpolation, the elongated-body efficiencies (swimEstimate at
+# the slip of St* and of the seed's St* = 1.08) against Eqs. 12-14 in
+# closed form, and the note on seed 002 Table 1's EBT-2 at Re 300
+mkdir -p synthetic
+cat > synthetic/sweep.dat <<'DAT'
+# synthetic sweep
+# St f F T D Fp Fv Pin etaFroude slip tStart tEnd
+0 1 -0.026 0 0.026 -0.005 -0.021 0 nan nan 2 3
+1.0 5 -0.004 0.05 0.054 0.05 -0.054 0.12 0.18 0.21052631578947367 1 2
+1.1 5.5 0.002 0.058 0.056 0.058 -0.056 0.15 0.19 0.19138755980861244 1 2
+DAT
+for st in 1.0666666666666667 1.08; do
+    d=synthetic/estimate$st
+    mkdir -p "$d/system"
+    slip=$("$SWIMFOAM_PYTHON" -c "print(repr(0.2/($st*0.95)))")
+    cat > "$d/system/swimEstimateDict" <<DICT
+FoamFile { version 2.0; format ascii; class dictionary; object swimEstimateDict; }
+elongatedBody
+{
+    length      1;
+    wavelength  0.95;
+    envelope    polynomial ((0.02 0) (-0.08 1) (0.16 2));
+    slip        ($slip);
+}
+DICT
+    run swimEstimate -case "$d"
+done
+"$SWIMFOAM_PYTHON" "$tutorial/sweepSummary.py" summary synthetic/sweep.dat 300 \
+    synthetic/estimate1.0666666666666667/postProcessing/swimEstimate/elongatedBody.csv \
+    synthetic/estimate1.08/postProcessing/swimEstimate/elongatedBody.csv \
+    > log.sweepSummary 2>&1 || { tail log.sweepSummary; fail "sweepSummary.py summary"; }
+"$SWIMFOAM_PYTHON" - <<'PY' || fail "sweep summary wrong"
+import math, re
+text = open("synthetic/summary.md").read()
+def row(name):
+    m = re.search(r"^\| " + re.escape(name) + r" \| ([^|]+) \|", text, re.M)
+    assert m, name
+    return m.group(1).strip()
+# <F> = -0.004 at 1.0, +0.002 at 1.1: zero at 1.0 + 0.1*2/3
+st = 1 + 0.1*0.004/0.006
+assert abs(float(row("St*")) - st) < 1e-4, row("St*")
+assert abs(float(row("Froude efficiency, Eq. 11 [%]")) - 100*(0.18 + (st - 1)/0.1*0.01)) < 1e-2
+alpha = 0.95/(2*math.pi)*(-0.08 + 2*0.16)/(0.02 - 0.08 + 0.16)
+beta = 0.2/(st*0.95)
+e1 = (1 + beta)/2
+e2 = e1 - alpha**2*beta**2/(2*(1 + beta))
+assert abs(float(row("eta_EBT, Eq. 12, at the slip of St* [%]")) - 100*e1) < 1e-2
+assert abs(float(row("eta_EBT-2, Eqs. 13-14, at the slip of St* [%]")) - 100*e2) < 1e-2
+beta = 0.2/(1.08*0.95)
+e1 = (1 + beta)/2
+e2 = e1 - alpha**2*beta**2/(2*(1 + beta))
+note = f"eta_EBT {100*e1:.2f} % (Table 1: 59.3), eta_EBT-2 {100*e2:.2f} % (Table 1: 59.5)"
+assert note in text, note
+assert "the table's EBT-2 exceeds its EBT" in text
+print(f"St* = {st:.4f}; at the seed's St* = 1.08, Eqs. 12-13: {100*e1:.2f} / {100*e2:.2f} % "
+      f"(seed 002 Table 1: 59.3 / 59.5)")
+PY
+pass "sweep summary: St*, the values at St*, Eqs. 12-14, the Table 1 note"
