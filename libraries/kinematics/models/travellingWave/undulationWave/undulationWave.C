@@ -1,0 +1,148 @@
+/*---------------------------------------------------------------------------*\
+  swimFoam: bio-inspired swimmer simulation on OpenFOAM
+  Copyright (C) 2026 swimFoam developers
+  License: GPL-3.0-or-later (see LICENSE)
+\*---------------------------------------------------------------------------*/
+
+#include "undulationWave.H"
+#include "kinematicsInput.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Finite-difference steps of the envelope's first and second derivatives
+//  (balance truncation and round-off for an O(1) envelope)
+const Foam::scalar slopeStep = 1e-5;
+const Foam::scalar curvatureStep = 1e-4;
+
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::undulationWave::undulationWave
+(
+    const dictionary& dict,
+    const scalar length,
+    const scalar wavelength,
+    const scalar omega
+)
+:
+    length_(length),
+    omega_(omega),
+    k_(constant::mathematical::twoPi*length/wavelength),
+    envelope_(Function1<scalar>::New("envelope", dict)),
+    headSlope_(0)
+{
+    // Over the body, x in [0, 1], before anything evaluates the envelope
+    kinematicsInput::checkFinite(envelope_(), dict, "envelope", "x", 0, 1);
+
+    if (dict.getOrDefault<bool>("headCorrection", false))
+    {
+        headSlope_ = envelopeSlope(0);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::undulationWave::envelopeSlope(const scalar x) const
+{
+    const Function1<scalar>& a = envelope_();
+    const scalar h = slopeStep;
+
+    if (x - h < 0)
+    {
+        return (-3*a.value(x) + 4*a.value(x + h) - a.value(x + 2*h))/(2*h);
+    }
+    if (x + h > 1)
+    {
+        return (3*a.value(x) - 4*a.value(x - h) + a.value(x - 2*h))/(2*h);
+    }
+    return (a.value(x + h) - a.value(x - h))/(2*h);
+}
+
+
+Foam::scalar Foam::undulationWave::envelopeCurvature(const scalar x) const
+{
+    const Function1<scalar>& a = envelope_();
+    const scalar h = curvatureStep;
+
+    if (x - h < 0)
+    {
+        return
+            (
+                2*a.value(x) - 5*a.value(x + h)
+              + 4*a.value(x + 2*h) - a.value(x + 3*h)
+            )/sqr(h);
+    }
+    if (x + h > 1)
+    {
+        return
+            (
+                2*a.value(x) - 5*a.value(x - h)
+              + 4*a.value(x - 2*h) - a.value(x - 3*h)
+            )/sqr(h);
+    }
+    return (a.value(x + h) - 2*a.value(x) + a.value(x - h))/sqr(h);
+}
+
+
+Foam::undulationWave::phase Foam::undulationWave::phaseAt
+(
+    const scalar t
+) const
+{
+    const scalar omegaT = omega_*t;
+    return {omegaT, sin(omegaT), cos(omegaT)};
+}
+
+
+Foam::undulationWave::offset Foam::undulationWave::offsetAt
+(
+    const scalar x,
+    const scalar a,
+    const phase& ph
+) const
+{
+    const scalar w = omega_;
+    const scalar phi = k_*x - ph.omegaT;
+    const scalar c = headSlope_*x;
+
+    return
+    {
+        a*sin(phi) + c*ph.sinOmegaT,
+        w*(-a*cos(phi) + c*ph.cosOmegaT)
+    };
+}
+
+
+Foam::undulationWave::slope Foam::undulationWave::slopeAt
+(
+    const scalar x,
+    const scalar a,
+    const scalar aX,
+    const scalar aXX,
+    const phase& ph
+) const
+{
+    const scalar w = omega_;
+    const scalar phi = k_*x - ph.omegaT;
+    const scalar sinPhi = sin(phi);
+    const scalar cosPhi = cos(phi);
+    const scalar k = k_;
+
+    return
+    {
+        aX*sinPhi + a*k*cosPhi + headSlope_*ph.sinOmegaT,
+        w*(-aX*cosPhi + a*k*sinPhi + headSlope_*ph.cosOmegaT),
+        aXX*sinPhi + 2*aX*k*cosPhi - a*k*k*sinPhi,
+        w*(-aXX*cosPhi + 2*aX*k*sinPhi + a*k*k*cosPhi)
+    };
+}
+
+
+// ************************************************************************* //

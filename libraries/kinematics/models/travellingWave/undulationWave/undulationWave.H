@@ -1,0 +1,154 @@
+/*---------------------------------------------------------------------------*\
+  swimFoam: bio-inspired swimmer simulation on OpenFOAM
+  Copyright (C) 2026 swimFoam developers
+  License: GPL-3.0-or-later (see LICENSE)
+
+Class
+    Foam::undulationWave
+
+Description
+    The lateral midline wave of travellingWave (doc/kinematics.md), at unit
+    ramp:
+
+        h(xi, t) = L G(x, t),  G = a(x) sin(k x - omega t) + a1 x sin(omega t)
+
+    x = xi/L, k = 2 pi L/lambda, a(x) the envelope (any Function1 of x) and
+    a1 the envelope slope a'(0) removed by the head correction (0 without).
+    The correction subtracts the head's yaw term at the head's phase, so the
+    midline slope at the head vanishes for an envelope linear near the head;
+    written here with the phase sin(k x - omega t), the same motion as the
+    published sin(k x + omega t) with t -> -t, hence its sign.
+
+    Envelope derivatives are finite differences of the Function1 within
+    [0, 1] (one-sided at the ends, so tables are not differentiated across
+    their clamped bounds); a1 is the one-sided second-order difference
+    (exact for quadratics).
+
+Usage
+    The entries of the travellingWave dictionary it reads:
+    \verbatim
+    envelope        polynomial ((0.02 0) (-0.08 1) (0.16 2)); // a(x)
+    headCorrection  false;          // default false
+    \endverbatim
+
+SourceFiles
+    undulationWave.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef undulationWave_H
+#define undulationWave_H
+
+#include "Function1.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class undulationWave
+{
+public:
+
+    //- Time phase of the wave: omega t and its sine and cosine
+    struct phase
+    {
+        scalar omegaT, sinOmegaT, cosOmegaT;
+    };
+
+    //- Unit-amplitude lateral offset G (h = r L G) and its rate at one x
+    struct offset
+    {
+        scalar G, Gt;
+    };
+
+    //- Unit-amplitude slope P = dG/dx (p = dh/dxi = r P), its rate and its
+    //  x-derivative and that one's rate at one x
+    struct slope
+    {
+        scalar P, Pt, Px, Pxt;
+    };
+
+
+private:
+
+    // Private data
+
+        //- Body length L [m]
+        scalar length_;
+
+        //- Angular frequency omega [rad/s]
+        scalar omega_;
+
+        //- Wave number per unit x: k = 2 pi L/lambda
+        scalar k_;
+
+        //- Envelope a(x), x = xi/L
+        autoPtr<Function1<scalar>> envelope_;
+
+        //- Envelope slope a1 removed by the head correction (0 without)
+        scalar headSlope_;
+
+
+public:
+
+    // Constructors
+
+        //- From the model's dictionary ('envelope', 'headCorrection'), the
+        //  length L, the wavelength lambda and the angular frequency omega
+        undulationWave
+        (
+            const dictionary& dict,
+            const scalar length,
+            const scalar wavelength,
+            const scalar omega
+        );
+
+
+    // Member Functions
+
+        //- Body length L [m]
+        scalar length() const
+        {
+            return length_;
+        }
+
+        //- The envelope a(x)
+        scalar envelope(const scalar x) const
+        {
+            return envelope_->value(x);
+        }
+
+        //- da/dx by central differences inside [0, 1], one-sided at its ends
+        scalar envelopeSlope(const scalar x) const;
+
+        //- d2a/dx2, likewise
+        scalar envelopeCurvature(const scalar x) const;
+
+        //- The phase at time t
+        phase phaseAt(const scalar t) const;
+
+        //- Offset at x with envelope value a
+        offset offsetAt(const scalar x, const scalar a, const phase& ph) const;
+
+        //- Slope at x with envelope values a, a', a''
+        slope slopeAt
+        (
+            const scalar x,
+            const scalar a,
+            const scalar aX,
+            const scalar aXX,
+            const phase& ph
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
