@@ -10,7 +10,9 @@
 #      forces function object's moment about the moving pitch axis;
 #  (c) a restart continues the files without lost or repeated rows and the
 #      cycle across the restart equals the uninterrupted run's; swimPlot
-#      joins the segments;
+#      joins the segments; with writeFormat binary the averaging state is
+#      written in binary and the restart's cycles equal the uninterrupted
+#      run's too;
 #  (d) decomposed on 2 ranks equals serial within 1e-8;
 #  (e) a towed foil: position, speed, stride length, speeds in body lengths,
 #      quasi-propulsive efficiency, steady flags, acceleration time;
@@ -184,6 +186,28 @@ for png in swimPerf_speed swimPerf_forces swimPerf_powers swimPerf_efficiency sw
     [ -s "plots/$png.png" ] || fail "swimPlot wrote no $png.png"
 done
 pass "restart: no lost or repeated rows, cycle 1 equals the straight run's; swimPlot joins"
+
+# (c) The same restart with writeFormat binary: the averaging state goes
+#     through OpenFOAM's file handler in the case's format and reads back
+foilCase heaveBoxBinary 3
+setControl "writeFormat binary" "endTime 0.65"
+run pimpleFoam
+state=0.65/uniform/swimmingPerformance/swimPerf
+grep -aq "^ *format *binary;" "$state" || fail "averaging state $state not written in binary"
+setControl "endTime 1"
+LOGSUFFIX=.restart run pimpleFoam
+grep -q "continuing the cycle averaging.*(1 complete cycles so far)" log.pimpleFoam.restart \
+    || fail "binary restart did not read the averaging state"
+pyCheck "binary restart" <<PY
+refC = table("$straight/" + cycles)
+c0 = table(cycles)
+c1 = table("postProcessing/swimPerf/0.65/cycles.dat")
+assert list(c0["cycle"]) == [0] and list(c1["cycle"]) == [1]
+errCycles = maxRelDiff({n: np.concatenate([c0[n], c1[n]]) for n in c0}, refC)
+print(f"binary restart: cycles differ from the straight run's by {errCycles:.2e} (relative)")
+assert errCycles < 1e-10
+PY
+pass "binary restart: the state is binary, cycle 1 equals the straight run's"
 
 # (d) Decomposed on 2 ranks (the foil and the zone split) equals serial
 foilCase heaveBoxParallel 3

@@ -207,13 +207,19 @@ TEST_CASE("cycleAverager: a restart from the written state continues exactly", "
         sampleCycles(straight, harmonics, 0, dt, 4*period)
     );
 
+    // Either writeFormat: a binary list must carry its compound tag
+    const IOstream::streamFormat format =
+        GENERATE(IOstream::ASCII, IOstream::BINARY);
+    INFO((format == IOstream::BINARY ? "binary" : "ascii"));
+
     // Interrupt in the middle of cycle 1, write, read back and continue
     cycleAverager first(period, 2);
     const label nFirst = 25;
     sampleCycles(first, harmonics, 0, dt, nFirst*dt);
-    OStringStream os;
+    OStringStream os(format);
     first.write(os);
-    const dictionary state(swimTest::dict(os.str()));
+    IStringStream is(os.str(), format);
+    const dictionary state(is);
 
     cycleAverager restarted(period, 2, state);
     DynamicList<cycleAverager::cycle> cycles;
@@ -240,11 +246,12 @@ TEST_CASE("cycleAverager: a restart from the written state continues exactly", "
     }
 
     // A completed cycle survives its own round trip
-    OStringStream cs;
+    OStringStream cs(format);
     reference[1].write(cs);
+    IStringStream cis(cs.str(), format);
     const cycleAverager::cycle back
     (
-        cycleAverager::cycle::read(swimTest::dict(cs.str()))
+        cycleAverager::cycle::read(dictionary(cis))
     );
     CHECK(back.index == 1);
     CHECK(back.mean[0] == reference[1].mean[0]);

@@ -26,6 +26,21 @@ int fullPrecision(Foam::Ostream& os)
 }
 
 
+// * * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+void Foam::cycleAverager::writeEntry
+(
+    Ostream& os,
+    const word& key,
+    const UList<scalar>& values
+)
+{
+    // With its compound tag (List<scalar>) a binary list reads back from a
+    // dictionary; a plain entry would not
+    values.writeEntry(key, os);
+}
+
+
 // * * * * * * * * * * * * * * * Cycle statistics  * * * * * * * * * * * * * //
 
 void Foam::cycleAverager::cycle::write(Ostream& os) const
@@ -34,9 +49,9 @@ void Foam::cycleAverager::cycle::write(Ostream& os) const
     os.writeEntry("index", index);
     os.writeEntry("start", start);
     os.writeEntry("end", end);
-    os.writeEntry("mean", mean);
-    os.writeEntry("min", min);
-    os.writeEntry("max", max);
+    writeEntry(os, "mean", mean);
+    writeEntry(os, "min", min);
+    writeEntry(os, "max", max);
     os.precision(oldPrecision);
 }
 
@@ -265,10 +280,10 @@ void Foam::cycleAverager::write(Ostream& os) const
     os.writeEntry("fromStart", fromStart_);
     os.writeEntry("start", start_);
     os.writeEntry("time", lastTime_);
-    os.writeEntry("last", last_);
-    os.writeEntry("integral", integral_);
-    os.writeEntry("min", min_);
-    os.writeEntry("max", max_);
+    writeEntry(os, "last", last_);
+    writeEntry(os, "integral", integral_);
+    writeEntry(os, "min", min_);
+    writeEntry(os, "max", max_);
     os.precision(oldPrecision);
 }
 

@@ -23,7 +23,8 @@ Description
     not advance the time is ignored.
 
     The state (the cycle being accumulated) is written and read back at full
-    precision so that a restart continues the averaging exactly.
+    precision, or in binary, so that a restart continues the averaging
+    exactly.
 
 Usage
     The state entries (write(), and the state constructor):
@@ -186,6 +187,18 @@ public:
 
         //- Write the state as dictionary entries at full precision
         void write(Ostream& os) const;
+
+
+    // Static Member Functions
+
+        //- Write a list as a dictionary entry that reads back in ASCII and
+        //  binary format alike
+        static void writeEntry
+        (
+            Ostream& os,
+            const word& key,
+            const UList<scalar>& values
+        );
 };
 
 

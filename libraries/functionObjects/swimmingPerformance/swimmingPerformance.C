@@ -5,15 +5,11 @@
 \*---------------------------------------------------------------------------*/
 
 #include "swimmingPerformance.H"
-#include "swimmingMetrics.H"
+#include "performanceInput.H"
+#include "performanceState.H"
 #include "kinematicsInput.H"
-#include "dimensionedScalar.H"
-#include "IOdictionary.H"
 #include "OStringStream.H"
 #include "addToRunTimeSelectionTable.H"
-
-#include <iterator>
-#include <limits>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -33,111 +29,6 @@ namespace
 {
 
 using namespace Foam;
-typedef functionObjects::swimmingPerformance fo;
-
-//- A column of an output file
-struct column
-{
-    const char* name;
-    const char* unit;
-    const char* description;
-};
-
-//- The signals, in the order of fo::signal
-const column signalColumns[] =
-{
-    {"x", "m", "position of the body along e"},
-    {"U", "m/s", "swimming speed along e (tethered: the free-stream speed)"},
-    {"a", "m/s^2", "acceleration of the body along e"},
-    {"Fp", "N", "pressure force along e, int -p n.e dS"},
-    {"Fv", "N", "viscous force along e, int (tau.n).e dS"},
-    {"F", "N", "net force along e, F = Fp + Fv = T - D"},
-    {"T", "N", "thrust max(Fp,0) + max(Fv,0)"},
-    {"D", "N", "drag max(-Fp,0) + max(-Fv,0)"},
-    {"Flat", "N", "lateral force int t.l dS"},
-    {"finFp", "N", "fins: pressure force along e"},
-    {"finFv", "N", "fins: viscous force along e"},
-    {"finT", "N", "fins: thrust"},
-    {"finD", "N", "fins: drag"},
-    {"bodyFp", "N", "body: pressure force along e"},
-    {"bodyFv", "N", "body: viscous force along e"},
-    {"bodyT", "N", "body: thrust"},
-    {"bodyD", "N", "body: drag"},
-    {"Pin", "W", "input power -int t.v_def dS"},
-    {"Pout", "W", "output power U int_fins -p n.e dS"},
-    {"Plat", "W", "lateral power -int (t.l)(v_def.l) dS"},
-    {"yMonitor", "m", "lateral position l.(X + d) of the monitor point"}
-};
-
-//- The coefficients, in the order of fo::coefficient
-const column coefficientColumns[] =
-{
-    {"CT", "-", "thrust coefficient T/(q S_ref)"},
-    {"CD", "-", "drag coefficient D/(q S_ref)"},
-    {"CF", "-", "net force coefficient F/(q S_ref)"}
-};
-
-//- The cycle quantities, in the order of fo::cycleQuantity
-const column cycleColumns[] =
-{
-    {"Umin", "m/s", "minimum of U over the cycle"},
-    {"Umax", "m/s", "maximum of U over the cycle"},
-    {"Uresidual", "-", "residual oscillation (Umax - Umin)/2/<U>"},
-    {"App", "m", "peak-to-peak lateral excursion of the monitor point"},
-    {"etaFin", "-", "fin efficiency <Pout>/<Pin>"},
-    {"etaFroude", "-", "Froude efficiency <T>U/(<T>U + <Plat>)"},
-    {"etaQP", "-", "quasi-propulsive efficiency R(U) U/<Pin>"},
-    {"St", "-", "Strouhal number f App/U"},
-    {"Re", "-", "Reynolds number U L/nu"},
-    {"Sw", "-", "swimming number 2 pi f (App/2) L/nu"},
-    {"slip", "-", "slip U/V, V the body-wave speed"},
-    {"stride", "m", "stride length U/f"},
-    {"speedBL", "1/s", "speed in body lengths per second U/L"},
-    {"speedBLcycle", "-", "speed in body lengths per cycle U/(f L)"},
-    {"CT", "-", "thrust coefficient <T>/(q S_ref) at <U>"},
-    {"CD", "-", "drag coefficient <D>/(q S_ref) at <U>"},
-    {"CF", "-", "net force coefficient <F>/(q S_ref) at <U>"},
-    {"steady", "-", "1: the cycle mean has settled (see steadyTolerance)"}
-};
-
-static_assert(std::size(signalColumns) == fo::nSignals, "a column per signal");
-static_assert
-(
-    std::size(coefficientColumns) == fo::nCoefficients,
-    "a column per coefficient"
-);
-static_assert
-(
-    std::size(cycleColumns) == fo::nCycleQuantities,
-    "a column per cycle quantity"
-);
-
-//- Append the columns of a table
-template<std::size_t N>
-void append(DynamicList<column>& columns, const column (&table)[N])
-{
-    for (const column& c : table)
-    {
-        columns.append(c);
-    }
-}
-
-//- One numbered line per column, then a line of the column names
-void writeColumns(Ostream& os, const UList<column>& columns)
-{
-    os  << "# Columns:" << nl;
-    forAll(columns, i)
-    {
-        os  << "# " << setw(3) << i + 1 << "  " << columns[i].name << " ["
-            << columns[i].unit << "]  " << columns[i].description << nl;
-    }
-    os  << '#';
-    for (const column& c : columns)
-    {
-        os  << ' ' << c.name;
-    }
-    os  << nl;
-}
 
 //- "(a b)" of the patches' names, or "none"
 string patchNames(const fvMesh& mesh, const labelUList& patchIDs)
@@ -172,139 +63,11 @@ vector tidy(const vector& v)
 }
 
 
+//- The signals, coefficients and cycle quantities by name
+using namespace Foam::performanceQuantities;
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::vector Foam::functionObjects::swimmingPerformance::readLateral
-(
-    const dictionary& dict
-) const
-{
-    const vector l
-    (
-        dict.getOrDefault<vector>
-        (
-            "lateralDirection", motion_.kinematics().frame().lateral()
-        )
-    );
-    if (mag(l) < VSMALL)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Keyword 'lateralDirection' in dictionary " << dict.name()
-            << " is the zero vector" << exit(FatalIOError);
-    }
-    return l/mag(l);
-}
-
-
-Foam::scalar Foam::functionObjects::swimmingPerformance::readViscosity
-(
-    const dictionary& dict
-) const
-{
-    if (dict.found("nu"))
-    {
-        return kinematicsInput::read(dict, "nu", kinematicsInput::positive());
-    }
-
-    IOobject io
-    (
-        "transportProperties",
-        time().constant(),
-        mesh_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-    if (io.typeHeaderOk<IOdictionary>(true))
-    {
-        const IOdictionary transport(io);
-        if (transport.found("nu"))
-        {
-            return dimensionedScalar("nu", dimViscosity, transport).value();
-        }
-    }
-    FatalIOErrorInFunction(dict)
-        << "Keyword 'nu' in dictionary " << dict.name() << ": not given,"
-        << " and " << io.objectPath() << " has no 'nu'; give the kinematic"
-        << " viscosity [m^2/s] > 0" << exit(FatalIOError);
-    return 0;
-}
-
-
-Foam::scalar Foam::functionObjects::swimmingPerformance::readWaveSpeed
-(
-    const dictionary& dict
-) const
-{
-    if (dict.found("waveSpeed"))
-    {
-        return kinematicsInput::read
-        (
-            dict, "waveSpeed", kinematicsInput::positive()
-        );
-    }
-
-    return motion_.kinematics().waveSpeed();
-}
-
-
-Foam::scalar Foam::functionObjects::swimmingPerformance::readFreeStreamSpeed
-(
-    const dictionary& dict
-) const
-{
-    if (tethered_)
-    {
-        if (!dict.found("freeStreamSpeed"))
-        {
-            FatalIOErrorInFunction(dict)
-                << "Keyword 'freeStreamSpeed' in dictionary " << dict.name()
-                << ": required for a tethered (fixed) body, whose swimming"
-                << " speed is the free-stream speed [m/s] > 0"
-                << exit(FatalIOError);
-        }
-        return kinematicsInput::read
-        (
-            dict, "freeStreamSpeed", kinematicsInput::positive()
-        );
-    }
-    if (dict.found("freeStreamSpeed"))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Keyword 'freeStreamSpeed' in dictionary " << dict.name()
-            << ": only for a tethered (fixed) body; this body is "
-            << motion_.body().type() << " and swims at its own speed"
-            << exit(FatalIOError);
-    }
-    return 0;
-}
-
-
-Foam::pointField Foam::functionObjects::swimmingPerformance::monitorReference
-(
-    const dictionary& dict
-) const
-{
-    const List<swimmerKinematics::namedPoint>& points =
-        motion_.kinematics().monitorPoints();
-
-    wordList names(points.size());
-    forAll(points, i)
-    {
-        if (points[i].first() == monitorName_)
-        {
-            return pointField(1, points[i].second());
-        }
-        names[i] = points[i].first();
-    }
-    FatalIOErrorInFunction(dict)
-        << "Keyword 'monitorPoint' in dictionary " << dict.name() << ": the"
-        << " kinematics has no monitor point '" << monitorName_ << "'."
-        << " Valid names (kinematics monitorPoints): " << names
-        << exit(FatalIOError);
-    return pointField();
-}
-
 
 Foam::scalar Foam::functionObjects::swimmingPerformance::swimmingSpeed() const
 {
@@ -326,7 +89,7 @@ Foam::functionObjects::swimmingPerformance::monitorLateralPosition
 }
 
 
-Foam::functionObjects::swimmingPerformance::signals
+Foam::performanceQuantities::signals
 Foam::functionObjects::swimmingPerformance::sampleSignals(const scalar t)
 {
     const swimmerSurfaceIntegrals::loads loads(surface_.evaluate(t));
@@ -359,108 +122,6 @@ Foam::functionObjects::swimmingPerformance::sampleSignals(const scalar t)
 }
 
 
-Foam::functionObjects::swimmingPerformance::coefficientValues
-Foam::functionObjects::swimmingPerformance::coefficients
-(
-    const scalar T,
-    const scalar D,
-    const scalar F,
-    const scalar U
-) const
-{
-    const scalar qS =
-        coefficients_.force(rhoInf_, U, motion_.kinematics().length());
-
-    coefficientValues C;
-    C[thrustCoeff] = swimmingMetrics::ratio(T, qS);
-    C[dragCoeff] = swimmingMetrics::ratio(D, qS);
-    C[netForceCoeff] = swimmingMetrics::ratio(F, qS);
-    return C;
-}
-
-
-bool Foam::functionObjects::swimmingPerformance::isSteady
-(
-    const cycleAverager::cycle& c
-) const
-{
-    if (!lastCycle_ || lastCycle_->index != c.index - 1)
-    {
-        return false;
-    }
-
-    const scalarField& now = c.mean;
-    const scalarField& before = lastCycle_->mean;
-    if (tethered_)
-    {
-        return swimmingMetrics::settled
-        (
-            now[netForce], before[netForce], now[thrust] + now[drag],
-            steadyTolerance_
-        );
-    }
-    return swimmingMetrics::settled
-    (
-        now[speed], before[speed], now[speed], steadyTolerance_
-    );
-}
-
-
-Foam::functionObjects::swimmingPerformance::cycleQuantities
-Foam::functionObjects::swimmingPerformance::derive
-(
-    const cycleAverager::cycle& c,
-    const bool steady
-) const
-{
-    using namespace swimmingMetrics;
-
-    const scalarField& m = c.mean;
-    const scalar U = m[speed];
-    const scalar f = motion_.kinematics().frequency();
-    const scalar L = motion_.kinematics().length();
-    const scalar App = c.max[monitorLateral] - c.min[monitorLateral];
-
-    cycleQuantities q;
-    q[speedMin] = c.min[speed];
-    q[speedMax] = c.max[speed];
-    q[speedResidual] = residualOscillation(c.min[speed], c.max[speed], U);
-    q[excursion] = App;
-    q[finEfficiency] = swimmingMetrics::finEfficiency
-    (
-        m[outputPower], m[inputPower]
-    );
-    q[froudeEfficiency] = swimmingMetrics::froudeEfficiency
-    (
-        m[thrust], U, m[lateralPower]
-    );
-    q[quasiPropulsiveEfficiency] =
-        towedResistance_
-      ? swimmingMetrics::quasiPropulsiveEfficiency
-        (
-            towedResistance_->value(U), U, m[inputPower]
-        )
-      : undefined();
-    q[strouhal] = swimmingMetrics::strouhal(f, App, U);
-    q[reynolds] = swimmingMetrics::reynolds(U, L, nu_);
-    q[swimmingNumber] = swimmingMetrics::swimmingNumber(f, App, L, nu_);
-    q[slip] = waveSpeed_ > 0 ? U/waveSpeed_ : undefined();
-    q[strideLength] = U/f;
-    q[bodyLengthsPerSecond] = U/L;
-    q[bodyLengthsPerCycle] = U/(f*L);
-
-    const coefficientValues C
-    (
-        coefficients(m[thrust], m[drag], m[netForce], U)
-    );
-    q[cycleThrustCoeff] = C[thrustCoeff];
-    q[cycleDragCoeff] = C[dragCoeff];
-    q[cycleNetForceCoeff] = C[netForceCoeff];
-    q[cycleQuantity::steady] = steady ? 1 : 0;
-    return q;
-}
-
-
 void Foam::functionObjects::swimmingPerformance::sample()
 {
     const scalar t = time().value();
@@ -470,19 +131,12 @@ void Foam::functionObjects::swimmingPerformance::sample()
     {
         OFstream& os = file();
         writeCurrentTime(os);
-        for (const scalar value : s)
-        {
-            os  << ' ' << value;
-        }
-        for
+        writeStepValues
         (
-            const scalar C
-          : coefficients(s[thrust], s[drag], s[netForce], s[speed])
-        )
-        {
-            os  << ' ' << C;
-        }
-        os  << endl;
+            os,
+            s,
+            derived_->coefficients(s[thrust], s[drag], s[netForce], s[speed])
+        );
     }
 
     for (const cycleAverager::cycle& c : averager_.add(t, scalarList(s)))
@@ -497,8 +151,8 @@ void Foam::functionObjects::swimmingPerformance::completeCycle
     const cycleAverager::cycle& c
 )
 {
-    const bool steady = isSteady(c);
-    const cycleQuantities q(derive(c, steady));
+    const bool steady = steady_.steady(c, history_);
+    const cycleQuantities q(derived_->derive(c, steady));
 
     // The nominal bounds k T, (k + 1) T (the samples carry round-off)
     const scalar start = c.index*averager_.period();
@@ -506,18 +160,7 @@ void Foam::functionObjects::swimmingPerformance::completeCycle
 
     if (cyclesFile_)
     {
-        OFstream& os = *cyclesFile_;
-        os  << c.index << ' ' << Time::timeName(start) << ' '
-            << Time::timeName(end);
-        for (label i = 0; i < monitorLateral; ++i)
-        {
-            os  << ' ' << c.mean[i];
-        }
-        for (const scalar value : q)
-        {
-            os  << ' ' << value;
-        }
-        os  << endl;
+        writeCycleRow(*cyclesFile_, c, start, end, q);
     }
 
     OStringStream line;
@@ -529,10 +172,7 @@ void Foam::functionObjects::swimmingPerformance::completeCycle
         << " W, St = " << q[strouhal] << (steady ? ", steady" : "");
     Log << line.str().c_str() << endl;
 
-    cycleEnds_.append(end);
-    cycleSpeeds_.append(c.mean[speed]);
-    lastCycle_.reset(new cycleAverager::cycle(c));
-    lastSteady_ = steady;
+    history_.record(c, end, c.mean[speed], steady);
 }
 
 
@@ -564,9 +204,9 @@ void Foam::functionObjects::swimmingPerformance::writeCaseHeader
         << patchNames(mesh_, surface_.bodyPatches()).c_str()
         << ", monitor point " << monitorName_ << ' ' << monitorPoint0_[0]
         << nl
-        << "# rho = " << rhoInf_ << " kg/m^3, nu = " << nu_ << " m^2/s;"
-        << " coefficients C = F/(q S_ref), q S_ref = "
-        << coefficients_.description().c_str() << nl;
+        << "# rho = " << rhoInf_ << " kg/m^3, nu = " << derived_->nu()
+        << " m^2/s; coefficients C = F/(q S_ref), q S_ref = "
+        << derived_->reference().description().c_str() << nl;
 
     // The stream's initial field width would pad the first line
     os.width(0);
@@ -578,54 +218,17 @@ void Foam::functionObjects::swimmingPerformance::writeHeaders()
 {
     if (writeToFile())
     {
-        DynamicList<column> columns;
-        columns.append({"time", "s", "time"});
-        append(columns, signalColumns);
-        append(columns, coefficientColumns);
         OFstream& os = file();
         writeCaseHeader(os, "one row per time step");
-        writeColumns(os, columns);
+        stepColumns().writeHeader(os);
     }
 
     if (cyclesFile_)
     {
-        DynamicList<column> columns;
-        columns.append({"cycle", "-", "index k of the period [k T, (k+1) T]"});
-        columns.append({"tStart", "s", "start of the cycle"});
-        columns.append({"tEnd", "s", "end of the cycle"});
-        for (label i = 0; i < monitorLateral; ++i)
-        {
-            columns.append
-            (
-                {signalColumns[i].name, signalColumns[i].unit, "cycle mean"}
-            );
-        }
-        append(columns, cycleColumns);
         OFstream& os = *cyclesFile_;
         writeCaseHeader(os, "one row per completed kinematic period");
-        writeColumns(os, columns);
+        cycleColumns().writeHeader(os);
     }
-}
-
-
-Foam::autoPtr<Foam::IOdictionary>
-Foam::functionObjects::swimmingPerformance::readState() const
-{
-    IOobject io
-    (
-        name(),
-        time().timeName(),
-        fileName("uniform")/typeName,
-        mesh_,
-        IOobject::MUST_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-    if (!io.typeHeaderOk<IOdictionary>(true))
-    {
-        return nullptr;
-    }
-    return autoPtr<IOdictionary>::New(io);
 }
 
 
@@ -634,61 +237,16 @@ void Foam::functionObjects::swimmingPerformance::restoreState
     const dictionary& state
 )
 {
-    averager_ = cycleAverager
-    (
-        motion_.kinematics().period(), nSignals, state.subDict("averager")
-    );
-    if (state.found("lastCycle"))
-    {
-        lastCycle_.reset
+    averager_ =
+        performanceState::averager
         (
-            new cycleAverager::cycle
-            (
-                cycleAverager::cycle::read(state.subDict("lastCycle"))
-            )
+            state, motion_.kinematics().period(), nSignals
         );
-        lastSteady_ = state.get<bool>("lastSteady");
-    }
-    cycleEnds_ = state.get<scalarList>("cycleEnds");
-    cycleSpeeds_ = state.get<scalarList>("cycleSpeeds");
+    history_ = performanceState::history(state);
 
     Info<< type() << ' ' << name() << ": continuing the cycle averaging of "
-        << state.name() << " (" << cycleEnds_.size()
+        << state.name() << " (" << history_.size()
         << " complete cycles so far)" << endl;
-}
-
-
-void Foam::functionObjects::swimmingPerformance::writeState() const
-{
-    const IOobject io
-    (
-        name(),
-        time().timeName(),
-        fileName("uniform")/typeName,
-        mesh_,
-        IOobject::NO_READ,
-        IOobject::NO_WRITE,
-        false
-    );
-    mkDir(io.path());
-
-    OFstream os(io.objectPath());
-    os.precision(std::numeric_limits<scalar>::max_digits10);
-    io.writeHeader(os, IOdictionary::typeName);
-
-    os.beginBlock("averager");
-    averager_.write(os);
-    os.endBlock();
-    if (lastCycle_)
-    {
-        os.beginBlock("lastCycle");
-        lastCycle_->write(os);
-        os.endBlock();
-        os.writeEntry("lastSteady", lastSteady_);
-    }
-    os.writeEntry("cycleEnds", cycleEnds_);
-    os.writeEntry("cycleSpeeds", cycleSpeeds_);
-    IOobject::writeEndDivider(os);
 }
 
 
@@ -698,7 +256,8 @@ void Foam::functionObjects::swimmingPerformance::writeSummary() const
     OStringStream os;
     os.precision(6);
     os  << nl << type() << ' ' << name() << ": summary" << nl;
-    if (!lastCycle_)
+    const cycleAverager::cycle* last = history_.last();
+    if (!last)
     {
         os  << "    no complete kinematic period (T = "
             << motion_.kinematics().period() << " s) yet" << nl;
@@ -706,15 +265,16 @@ void Foam::functionObjects::swimmingPerformance::writeSummary() const
         return;
     }
 
-    const cycleAverager::cycle& c = *lastCycle_;
+    const cycleAverager::cycle& c = *last;
+    const bool lastSteady = history_.lastSteady();
     const scalarField& m = c.mean;
-    const cycleQuantities q(derive(c, lastSteady_));
-    const scalar percent = 100*steadyTolerance_;
+    const cycleQuantities q(derived_->derive(c, lastSteady));
+    const scalar percent = 100*steady_.tolerance();
 
-    os  << "    " << cycleEnds_.size() << " complete cycles; the last, "
+    os  << "    " << history_.size() << " complete cycles; the last, "
         << c.index << ", over [" << c.index*averager_.period() << ", "
         << (c.index + 1)*averager_.period() << "] s, is "
-        << (lastSteady_ ? "steady" : "not steady") << " (" << percent
+        << (lastSteady ? "steady" : "not steady") << " (" << percent
         << " % tolerance)" << nl;
     if (tethered_)
     {
@@ -724,13 +284,9 @@ void Foam::functionObjects::swimmingPerformance::writeSummary() const
     else
     {
         os  << "    acceleration time "
-            << swimmingMetrics::accelerationTime
-               (
-                   cycleEnds_, cycleSpeeds_, steadyTolerance_
-               )
-            << " s (from rest to cycle means within " << percent
+            << steady_.accelerationTime(history_) << " s (from rest to cycle means within " << percent
             << " % of the final)" << nl
-            << "    " << (lastSteady_ ? "steady speed" : "speed (not steady)")
+            << "    " << (lastSteady ? "steady speed" : "speed (not steady)")
             << " <U> = " << m[speed] << " m/s = "
             << q[bodyLengthsPerSecond] << " BL/s = "
             << q[bodyLengthsPerCycle] << " BL/cycle, residual oscillation "
@@ -765,23 +321,23 @@ Foam::functionObjects::swimmingPerformance::swimmingPerformance
     writeFile(mesh_, name, typeName, dict),
     motion_(swimmerMotion::lookup(mesh_, typeName)),
     direction_(motion_.body().direction()),
-    lateral_(readLateral(dict)),
+    lateral_(performanceInput::lateralDirection(dict, motion_.kinematics())),
     rhoInf_(kinematicsInput::read(dict, "rhoInf", kinematicsInput::positive())),
     tethered_(motion_.body().tethered()),
     monitorName_(dict.get<word>("monitorPoint")),
-    monitorPoint0_(monitorReference(dict)),
+    monitorPoint0_
+    (
+        performanceInput::monitorReference
+        (
+            dict, motion_.kinematics(), monitorName_
+        )
+    ),
     surface_(mesh_, motion_, dict, direction_, lateral_, rhoInf_),
     freeStreamSpeed_(0),
-    nu_(0),
-    waveSpeed_(0),
-    towedResistance_(),
-    steadyTolerance_(0),
-    coefficients_(dict.subOrEmptyDict("coefficients")),
+    derived_(),
+    steady_(dict, tethered_),
     averager_(motion_.kinematics().period(), nSignals),
-    lastCycle_(),
-    lastSteady_(false),
-    cycleEnds_(),
-    cycleSpeeds_(),
+    history_(),
     cyclesFile_(createFile("cycles")),
     monitorDisplacement_(1),
     monitorVelocity_(1)
@@ -789,7 +345,7 @@ Foam::functionObjects::swimmingPerformance::swimmingPerformance
     read(dict);
     writeHeaders();
 
-    const autoPtr<IOdictionary> state(readState());
+    const autoPtr<IOdictionary> state(performanceState::read(name, mesh_));
     if (state)
     {
         restoreState(*state);
@@ -814,20 +370,12 @@ bool Foam::functionObjects::swimmingPerformance::read(const dictionary& dict)
     fvMeshFunctionObject::read(dict);
     writeFile::read(dict);
 
-    freeStreamSpeed_ = readFreeStreamSpeed(dict);
-    nu_ = readViscosity(dict);
-    waveSpeed_ = readWaveSpeed(dict);
-    towedResistance_.reset
+    freeStreamSpeed_ = performanceInput::freeStreamSpeed(dict, motion_);
+    derived_.reset
     (
-        dict.found("towedResistance")
-      ? Function1<scalar>::New("towedResistance", dict).ptr()
-      : nullptr
+        new derivedPerformance(dict, mesh_, motion_.kinematics(), rhoInf_)
     );
-    steadyTolerance_ = kinematicsInput::readOrDefault
-    (
-        dict, "steadyTolerance", 0.01, {0, 1, true, true}
-    );
-    coefficients_ = coefficientReference(dict.subOrEmptyDict("coefficients"));
+    steady_ = steadyStateRule(dict, tethered_);
     return true;
 }
 
@@ -843,7 +391,7 @@ bool Foam::functionObjects::swimmingPerformance::write()
 {
     if (time().writeTime())
     {
-        writeState();
+        performanceState(name(), mesh_, averager_, history_).write();
     }
     return true;
 }

@@ -11,7 +11,7 @@ Group
 
 Description
     Swimming performance of a swimmer moved by the swimmerMotion solver,
-    per time step and per kinematic period, as defined in spec/metrics.md.
+    per time step and per kinematic period, as defined in doc/metrics.md.
 
     Each time step, with e the body's swimming direction, l the lateral
     direction and U the swimming speed along e:
@@ -38,20 +38,23 @@ Description
 
     Steady: the cycle-mean speed changed by less than steadyTolerance
     relative to it since the previous cycle; tethered, the cycle-mean net
-    force changed by less than steadyTolerance times <T> + <D>.
+    force changed by less than steadyTolerance times <T> + <D>
+    (steadyStateRule).
 
     A tethered swimmer (body type fixed) swims at the free-stream speed
     freeStreamSpeed, which is then required.
 
     Files (master), in postProcessing/<name>/<startTime>/, each with a
-    commented header naming every column and its unit:
+    commented header naming every column and its unit (the columns and rows
+    of both are defined in performanceQuantities):
       - swimmingPerformance.dat: one row per time step;
       - cycles.dat: one row per completed period.
     A restart writes a new <startTime> folder whose rows continue those of
     the previous segment without gap or repeat; the cycle averaging state
     (the partial cycle) is written with every time directory
-    (uniform/swimmingPerformance/<name>) and read back on restart, so the
-    cycle across a restart is complete and equals the uninterrupted run's.
+    (uniform/swimmingPerformance/<name>, performanceState: in the case's
+    writeFormat and compression) and read back on restart, so the cycle
+    across a restart is complete and equals the uninterrupted run's.
     A start without that state (a fresh start, or the function object
     added later) samples the start time; a cycle it does not begin is not
     reported.
@@ -113,6 +116,12 @@ See also
     Foam::cycleAverager
     Foam::coefficientReference
     Foam::swimmingMetrics
+    Foam::performanceQuantities
+    Foam::performanceInput
+    Foam::derivedPerformance
+    Foam::steadyStateRule
+    Foam::cycleHistory
+    Foam::performanceState
 
 SourceFiles
     swimmingPerformance.C
@@ -126,10 +135,10 @@ SourceFiles
 #include "writeFile.H"
 #include "swimmerMotion.H"
 #include "swimmerSurfaceIntegrals.H"
-#include "cycleAverager.H"
-#include "coefficientReference.H"
-#include "Function1.H"
-#include "FixedList.H"
+#include "performanceQuantities.H"
+#include "derivedPerformance.H"
+#include "steadyStateRule.H"
+#include "cycleHistory.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -143,46 +152,6 @@ class swimmingPerformance
     public fvMeshFunctionObject,
     public writeFile
 {
-public:
-
-    //- The signals of every time step, averaged over the cycles
-    enum signal
-    {
-        position, speed, acceleration,
-        pressureForce, viscousForce, netForce, thrust, drag, lateralForce,
-        finPressureForce, finViscousForce, finThrust, finDrag,
-        bodyPressureForce, bodyViscousForce, bodyThrust, bodyDrag,
-        inputPower, outputPower, lateralPower,
-        monitorLateral,
-        nSignals
-    };
-
-    //- The coefficients of thrust, drag and net force
-    enum coefficient
-    {
-        thrustCoeff, dragCoeff, netForceCoeff,
-        nCoefficients
-    };
-
-    //- The quantities derived from the means of a cycle
-    enum cycleQuantity
-    {
-        speedMin, speedMax, speedResidual, excursion,
-        finEfficiency, froudeEfficiency, quasiPropulsiveEfficiency,
-        strouhal, reynolds, swimmingNumber, slip, strideLength,
-        bodyLengthsPerSecond, bodyLengthsPerCycle,
-        cycleThrustCoeff, cycleDragCoeff, cycleNetForceCoeff,
-        steady,
-        nCycleQuantities
-    };
-
-    typedef FixedList<scalar, nSignals> signals;
-    typedef FixedList<scalar, nCoefficients> coefficientValues;
-    typedef FixedList<scalar, nCycleQuantities> cycleQuantities;
-
-
-private:
-
     // Private data
 
         //- The motion solver: kinematics and body
@@ -208,29 +177,16 @@ private:
         //- Free-stream speed of a tethered swimmer [m/s]
         scalar freeStreamSpeed_;
 
-        //- Kinematic viscosity [m^2/s]
-        scalar nu_;
+        //- The coefficients and cycle quantities
+        autoPtr<derivedPerformance> derived_;
 
-        //- Body-wave speed V [m/s]; 0: not known
-        scalar waveSpeed_;
-
-        //- Towed resistance R(U) [N]; optional
-        autoPtr<Function1<scalar>> towedResistance_;
-
-        scalar steadyTolerance_;
-
-        coefficientReference coefficients_;
+        //- When a cycle is steady
+        steadyStateRule steady_;
 
         cycleAverager averager_;
 
-        //- The last completed cycle (steady flag, summary) and its flag
-        autoPtr<cycleAverager::cycle> lastCycle_;
-        bool lastSteady_;
-
-        //- End times and mean speeds of all completed cycles (acceleration
-        //  time), across restarts
-        DynamicList<scalar> cycleEnds_;
-        DynamicList<scalar> cycleSpeeds_;
+        //- The completed cycles, across restarts
+        cycleHistory history_;
 
         //- Per-cycle file (master)
         autoPtr<OFstream> cyclesFile_;
@@ -242,21 +198,6 @@ private:
 
     // Private Member Functions
 
-        //- Unit lateral direction: 'lateralDirection' or the kinematics'
-        vector readLateral(const dictionary& dict) const;
-
-        //- Kinematic viscosity: 'nu' or that of transportProperties
-        scalar readViscosity(const dictionary& dict) const;
-
-        //- Wave speed: 'waveSpeed', or that of a wave model, or 0
-        scalar readWaveSpeed(const dictionary& dict) const;
-
-        //- Free-stream speed: required tethered, refused otherwise
-        scalar readFreeStreamSpeed(const dictionary& dict) const;
-
-        //- Reference position of the monitor point named by 'monitorPoint'
-        pointField monitorReference(const dictionary& dict) const;
-
         //- The swimming speed U: the body's, or the free stream tethered
         scalar swimmingSpeed() const;
 
@@ -264,26 +205,7 @@ private:
         scalar monitorLateralPosition(const scalar t);
 
         //- The signals of the current fields at time t
-        signals sampleSignals(const scalar t);
-
-        //- The coefficients of T, D, F at speed U
-        coefficientValues coefficients
-        (
-            const scalar T,
-            const scalar D,
-            const scalar F,
-            const scalar U
-        ) const;
-
-        //- Has the cycle c settled since the last completed cycle
-        bool isSteady(const cycleAverager::cycle& c) const;
-
-        //- The quantities derived from the means of the cycle c
-        cycleQuantities derive
-        (
-            const cycleAverager::cycle& c,
-            const bool steady
-        ) const;
+        performanceQuantities::signals sampleSignals(const scalar t);
 
         //- Sample the current time: accumulate, write its row and the rows
         //  of the cycles it completes
@@ -298,14 +220,8 @@ private:
         //- File headers
         void writeHeaders();
 
-        //- The state of a restart at the start time; null if there is none
-        autoPtr<IOdictionary> readState() const;
-
         //- Continue from the state of a restart
         void restoreState(const dictionary& state);
-
-        //- Write the state into the current time directory
-        void writeState() const;
 
         //- Log the summary of the run
         void writeSummary() const;

@@ -28,6 +28,17 @@ namespace Foam
 
 class cubicHermite
 {
+public:
+
+    //- A function's values f0, f1 and derivatives f0x, f1x at both ends
+    struct ends
+    {
+        scalar f0, f0x, f1, f1x;
+    };
+
+
+private:
+
     // Private data
 
         //- The four basis functions at u
@@ -57,30 +68,16 @@ public:
 
     // Member Functions
 
-        //- Value from f0, f1 and the derivatives f0x, f1x over an interval dx
-        scalar value
-        (
-            const scalar f0,
-            const scalar f0x,
-            const scalar f1,
-            const scalar f1x,
-            const scalar dx
-        ) const
+        //- Value from the ends' values and derivatives over a width dx
+        scalar value(const ends& f, const scalar dx) const
         {
-            return h00_*f0 + h01_*f1 + dx*(h10_*f0x + h11_*f1x);
+            return h00_*f.f0 + h01_*f.f1 + dx*(h10_*f.f0x + h11_*f.f1x);
         }
 
         //- Derivative of that value with respect to x
-        scalar slope
-        (
-            const scalar f0,
-            const scalar f0x,
-            const scalar f1,
-            const scalar f1x,
-            const scalar dx
-        ) const
+        scalar slope(const ends& f, const scalar dx) const
         {
-            return (d00_*f0 + d01_*f1)/dx + d10_*f0x + d11_*f1x;
+            return (d00_*f.f0 + d01_*f.f1)/dx + d10_*f.f0x + d11_*f.f1x;
         }
 };
 

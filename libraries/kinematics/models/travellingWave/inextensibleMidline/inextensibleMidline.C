@@ -138,19 +138,25 @@ Foam::inextensibleMidline::section Foam::inextensibleMidline::at
     const scalar xiP =
         cubicHermite((s - s_[j])/ds).value
         (
-            j*dXi, invSigma_[j], (j + 1)*dXi, invSigma_[j+1], ds
+            {j*dXi, invSigma_[j], (j + 1)*dXi, invSigma_[j+1]}, ds
         );
+
+    // Values and xi-derivatives at both ends of interval j
+    auto ends = [j](const scalarList& f, const scalarList& fXi)
+    {
+        return cubicHermite::ends{f[j], fXi[j], f[j+1], fXi[j+1]};
+    };
 
     const cubicHermite H((xiP - j*dXi)/dXi);
     return
     {
         xiP,
-        H.value(h_[j], p_[j], h_[j+1], p_[j+1], dXi),
-        H.value(ht_[j], pt_[j], ht_[j+1], pt_[j+1], dXi),
-        H.value(p_[j], pXi_[j], p_[j+1], pXi_[j+1], dXi),
-        H.slope(p_[j], pXi_[j], p_[j+1], pXi_[j+1], dXi),
-        H.value(pt_[j], ptXi_[j], pt_[j+1], ptXi_[j+1], dXi),
-        H.value(I_[j], q_[j], I_[j+1], q_[j+1], dXi)
+        H.value(ends(h_, p_), dXi),
+        H.value(ends(ht_, pt_), dXi),
+        H.value(ends(p_, pXi_), dXi),
+        H.slope(ends(p_, pXi_), dXi),
+        H.value(ends(pt_, ptXi_), dXi),
+        H.value(ends(I_, q_), dXi)
     };
 }
 

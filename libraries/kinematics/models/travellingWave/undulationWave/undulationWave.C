@@ -103,19 +103,16 @@ Foam::undulationWave::phase Foam::undulationWave::phaseAt
 
 Foam::undulationWave::offset Foam::undulationWave::offsetAt
 (
-    const scalar x,
-    const scalar a,
-    const phase& ph
+    const scalar x, const scalar a, const phase& ph
 ) const
 {
-    const scalar w = omega_;
     const scalar phi = k_*x - ph.omegaT;
     const scalar c = headSlope_*x;
 
     return
     {
         a*sin(phi) + c*ph.sinOmegaT,
-        w*(-a*cos(phi) + c*ph.cosOmegaT)
+        omega_*(-a*cos(phi) + c*ph.cosOmegaT)
     };
 }
 

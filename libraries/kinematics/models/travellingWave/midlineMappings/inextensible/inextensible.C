@@ -32,12 +32,8 @@ Foam::midlineMappings::inextensible::inextensible(const undulationWave& wave)
 
 void Foam::midlineMappings::inextensible::deform
 (
-    const pointField& Xl,
-    const scalar t,
-    const scalar r,
-    const scalar rDot,
-    vectorField& d,
-    vectorField& v
+    const pointField& Xl, const scalar t, const scalar r,
+    const scalar rDot, vectorField& d, vectorField& v
 ) const
 {
     midline_.update(t, r, rDot);

@@ -57,12 +57,8 @@ Foam::midlineMappings::lateralShift::lateralShift(const undulationWave& wave)
 
 void Foam::midlineMappings::lateralShift::deform
 (
-    const pointField& Xl,
-    const scalar t,
-    const scalar r,
-    const scalar rDot,
-    vectorField& d,
-    vectorField& v
+    const pointField& Xl, const scalar t, const scalar r,
+    const scalar rDot, vectorField& d, vectorField& v
 ) const
 {
     const scalar L = wave_.length();

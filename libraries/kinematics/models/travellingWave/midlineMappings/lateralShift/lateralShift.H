@@ -72,12 +72,8 @@ public:
 
         virtual void deform
         (
-            const pointField& Xl,
-            const scalar t,
-            const scalar r,
-            const scalar rDot,
-            vectorField& d,
-            vectorField& v
+            const pointField& Xl, const scalar t, const scalar r,
+            const scalar rDot, vectorField& d, vectorField& v
         ) const;
 };
 

@@ -57,11 +57,7 @@ public:
 
         declareRunTimeSelectionTable
         (
-            autoPtr,
-            midlineMapping,
-            wave,
-            (const undulationWave& wave),
-            (wave)
+            autoPtr, midlineMapping, wave, (const undulationWave& wave), (wave)
         );
 
 
@@ -96,12 +92,8 @@ public:
         //- Displacement d and velocity v of the body-frame points Xl
         virtual void deform
         (
-            const pointField& Xl,
-            const scalar t,
-            const scalar r,
-            const scalar rDot,
-            vectorField& d,
-            vectorField& v
+            const pointField& Xl, const scalar t, const scalar r,
+            const scalar rDot, vectorField& d, vectorField& v
         ) const = 0;
 };
 
