@@ -120,9 +120,7 @@ Foam::scalar Foam::performanceInput::freeStreamSpeed
 
 Foam::pointField Foam::performanceInput::monitorReference
 (
-    const dictionary& dict,
-    const swimmerKinematics& k,
-    const word& name
+    const dictionary& dict, const swimmerKinematics& k, const word& name
 )
 {
     const List<swimmerKinematics::namedPoint>& points = k.monitorPoints();

@@ -7,9 +7,9 @@ Namespace
     Foam::performanceInput
 
 Description
-    The entries of the swimmingPerformance dictionary that depend on the
-    swimmer, read and checked: a bad or missing entry is a FatalIOError
-    naming the keyword and what it accepts.
+    Readers of swimmingPerformance's swimmer-dependent entries. Each checks
+    its entry: a bad or missing one is a FatalIOError naming the keyword
+    and what it accepts.
 
 Usage
     \verbatim
@@ -58,9 +58,7 @@ scalar freeStreamSpeed(const dictionary& dict, const swimmerMotion& motion);
 //  'monitorPoint'), as a one-point field
 pointField monitorReference
 (
-    const dictionary& dict,
-    const swimmerKinematics& k,
-    const word& name
+    const dictionary& dict, const swimmerKinematics& k, const word& name
 );
 
 } // End namespace performanceInput

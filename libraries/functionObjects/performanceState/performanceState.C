@@ -65,8 +65,7 @@ Foam::performanceState::performanceState
 
 Foam::autoPtr<Foam::IOdictionary> Foam::performanceState::read
 (
-    const word& name,
-    const objectRegistry& obr
+    const word& name, const objectRegistry& obr
 )
 {
     IOobject io(stateIO(name, obr, IOobject::MUST_READ));
@@ -80,9 +79,7 @@ Foam::autoPtr<Foam::IOdictionary> Foam::performanceState::read
 
 Foam::cycleAverager Foam::performanceState::averager
 (
-    const dictionary& state,
-    const scalar period,
-    const label nSignals
+    const dictionary& state, const scalar period, const label nSignals
 )
 {
     return cycleAverager(period, nSignals, state.subDict("averager"));

@@ -78,18 +78,14 @@ public:
         //  the registry; null if there is none
         static autoPtr<IOdictionary> read
         (
-            const word& name,
-            const objectRegistry& obr
+            const word& name, const objectRegistry& obr
         );
-
 
         //- The averager of a state that was read, for the period and the
         //  number of signals (which must match the state's)
         static cycleAverager averager
         (
-            const dictionary& state,
-            const scalar period,
-            const label nSignals
+            const dictionary& state, const scalar period, const label nSignals
         );
 
         //- The completed cycles of a state that was read

@@ -66,6 +66,7 @@ public:
 
     // Member Functions
 
+        //- Each point keeps its arc length and normal offset
         virtual void deform
         (
             const pointField& Xl, const scalar t, const scalar r,

@@ -70,6 +70,7 @@ public:
 
     // Member Functions
 
+        //- Each point moves along eta with its (clamped) section
         virtual void deform
         (
             const pointField& Xl, const scalar t, const scalar r,
