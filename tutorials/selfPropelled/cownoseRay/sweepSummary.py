@@ -10,12 +10,24 @@ function object's per-beat table (cycles.dat) and the body history
 
 - the last complete beat's mean speed U (m/s, BL/s, U/c with c = f lambda,
   the stride length U/f), its residual oscillation (Umax - Umin)/2/U, the
-  surge force amplitude (max - min)/2 over that beat, the mean input power
-  <P_in> and its amplitude, the book's efficiency <P_out>/<P_in>, the
-  Froude efficiency, St = f A_pp/U and Re = U BL/nu;
+  surge force amplitude over that beat, (max - min)/2 of its least-squares
+  fit by the mean and the first four harmonics of f (the raw extremes are
+  set by single-step spikes of the overset interpolation: FampRaw), the
+  mean input power
+  <P_in> and its amplitude, the efficiencies, St = f A_pp/U and
+  Re = U BL/nu;
 - the beats run, whether the last is steady by the function object's rule
   (sweep.done), and the solver's CPU time (ExecutionTime of the master
   rank, summed over the restarts) and time steps.
+
+Efficiencies: eta = <P_out>/<P_in> of swimPerf, whose "fins" are the
+whole ray (one patch: P_out = U times the pressure force on the whole
+disc, the central body's included), and etaBook, the book's definition
+(seed 000 Eqs. 2.68-2.70): P_out = U times the pressure force on the fins
+alone (|y| > 0.06 m; the central body's pressure counts as resistance),
+from the finRegions function object's six regions, which tile the right
+fin, doubled for the left one (the forward gait is mirror-symmetric);
+etaFroude = <T>U/(<T>U + <P_lat>).
 
 Writes sweepSummary.md (a markdown table), sweepSummary.dat (the same
 numbers, whitespace separated, one header line of column names) and the
@@ -45,15 +57,16 @@ import swimfoam  # noqa: E402  (swimFoam's utilities/python, etc/bashrc)
 COLUMNS = [
     ("lambdaBL", "%.3g"), ("f", "%.3g"), ("beats", "%d"), ("steady", "%d"),
     ("U", "%.4f"), ("UBL", "%.3f"), ("Uc", "%.3f"), ("stride", "%.3f"),
-    ("Uosc", "%.3f"), ("Famp", "%.3f"), ("Pin", "%.3f"), ("PinAmp", "%.3f"),
-    ("eta", "%.3f"), ("etaFroude", "%.3f"), ("St", "%.3f"), ("Re", "%.3g"),
+    ("Uosc", "%.3f"), ("Famp", "%.3f"), ("FampRaw", "%.3f"), ("Pin", "%.3f"), ("PinAmp", "%.3f"),
+    ("eta", "%.3f"), ("etaBook", "%.3f"), ("etaFroude", "%.3f"), ("St", "%.3f"), ("Re", "%.3g"),
     ("cpu", "%.0f"), ("steps", "%d"),
 ]
 HEADINGS = {
     "lambdaBL": "λ [BL]", "f": "f [Hz]", "beats": "beats", "steady": "steady",
     "U": "U [m/s]", "UBL": "U [BL/s]", "Uc": "U/c", "stride": "U/f [m]",
-    "Uosc": "U osc.", "Famp": "F amp. [N]", "Pin": "⟨P_in⟩ [W]",
-    "PinAmp": "P_in amp. [W]", "eta": "η = ⟨P_out⟩/⟨P_in⟩",
+    "Uosc": "U osc.", "Famp": "F amp. [N]", "FampRaw": "F amp. raw [N]", "Pin": "⟨P_in⟩ [W]",
+    "PinAmp": "P_in amp. [W]", "eta": "η (whole disc)",
+    "etaBook": "η (book: fins only)",
     "etaFroude": "η_F", "St": "St", "Re": "Re",
     "cpu": "CPU [s/rank]", "steps": "steps",
 }
@@ -74,6 +87,42 @@ def solver_cost(case):
                     last = float(line.split()[2])
         cpu += last
     return cpu, steps
+
+
+def harmonic_amplitude(t, y, f, harmonics=4):
+    """(max - min)/2 of the least-squares fit of y(t) by a constant and the
+    first harmonics of f: the beat's force without single-step spikes."""
+    w = 2*np.pi*f*t
+    columns = [np.ones_like(t)]
+    for k in range(1, harmonics + 1):
+        columns += [np.cos(k*w), np.sin(k*w)]
+    A = np.column_stack(columns)
+    coeff = np.linalg.lstsq(A, y, rcond=None)[0]
+    fine = np.linspace(t.min(), t.max(), 400)
+    wf = 2*np.pi*f*fine
+    fit = coeff[0] + sum(coeff[2*k - 1]*np.cos(k*wf) + coeff[2*k]*np.sin(k*wf)
+                         for k in range(1, harmonics + 1))
+    return float((fit.max() - fit.min())/2)
+
+
+def book_efficiency(case, steps, inBeat):
+    """<U F_fins>/<P_in> over the beat, F_fins the pressure thrust of both
+    fins (twice finRegions' right fin, along -xi: the ray swims head first
+    in -x), or nan without finRegions."""
+    try:
+        regions = swimfoam.read_series(case, "finRegions", "regionLoads.dat")
+    except FileNotFoundError:
+        return float("nan")
+    t = steps["time"][inBeat]
+    rows = np.searchsorted(regions["time"], t)
+    if np.any(rows >= regions.rows()) or \
+            not np.allclose(regions["time"][np.minimum(rows, regions.rows() - 1)], t):
+        return float("nan")
+    fx = sum(regions[n][rows] for n in regions.names if n.endswith("_Fp_xi"))
+    thrust = -2*fx
+    dt = np.diff(np.concatenate(([2*t[0] - t[1]], t)))
+    return float(np.sum(thrust*steps["U"][inBeat]*dt)
+                 / np.sum(steps["Pin"][inBeat]*dt))
 
 
 def summarise(case):
@@ -97,7 +146,7 @@ def summarise(case):
         return None
     last = cycles.last()
     t0, t1 = last["tStart"], last["tEnd"]
-    inBeat = (steps["time"] >= t0 - 1e-9) & (steps["time"] <= t1 + 1e-9)
+    inBeat = (steps["time"] > t0 + 1e-9) & (steps["time"] <= t1 + 1e-9)
     F, Pin = steps["F"][inBeat], steps["Pin"][inBeat]
     cpu, nSteps = solver_cost(case)
     U = last["U"]
@@ -105,9 +154,12 @@ def summarise(case):
         "lambdaBL": wavelength/BL, "f": f, "beats": cycles.rows(),
         "steady": int(last["steady"]),
         "U": U, "UBL": U/BL, "Uc": U/(f*wavelength), "stride": U/f,
-        "Uosc": last["Uresidual"], "Famp": (F.max() - F.min())/2,
+        "Uosc": last["Uresidual"],
+        "Famp": harmonic_amplitude(steps["time"][inBeat], F, f),
+        "FampRaw": (F.max() - F.min())/2,
         "Pin": last["Pin"], "PinAmp": (Pin.max() - Pin.min())/2,
-        "eta": last["etaFin"], "etaFroude": last["etaFroude"],
+        "eta": last["etaFin"], "etaBook": book_efficiency(case, steps, inBeat),
+        "etaFroude": last["etaFroude"],
         "St": last["St"], "Re": last["Re"], "cpu": cpu, "steps": nSteps,
     }
 
@@ -175,17 +227,17 @@ def plot(rows, output):
 
     fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(13, 4))
     for r in atF1:
-        a1.plot(r["lambdaBL"], r["eta"], "k" + marker(r))
+        a1.plot(r["lambdaBL"], r["etaBook"], "k" + marker(r))
     a1.set_xscale("log")
     a1.set_xlabel("λ [BL] (f = 1 Hz)")
     for r in atL25:
-        a2.plot(r["f"], r["eta"], "k" + marker(r))
+        a2.plot(r["f"], r["etaBook"], "k" + marker(r))
     a2.set_xlabel("f [Hz] (λ = 2.5 BL)")
     for r in rows:
-        a3.plot(r["Uc"], r["eta"], "k" + marker(r))
+        a3.plot(r["Uc"], r["etaBook"], "k" + marker(r))
     a3.set_xlabel("U/c")
     for a in (a1, a2, a3):
-        a.set_ylabel("η = ⟨P_out⟩/⟨P_in⟩")
+        a.set_ylabel("η, the book's (fins' pressure thrust)")
         a.grid(True, alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(output, "sweepEfficiency.png"), dpi=110)
@@ -204,6 +256,7 @@ def main():
         raise SystemExit("sweepSummary.py: no case with a complete beat in %s"
                          % args.dir)
     rows.sort(key=lambda r: (r["f"], r["lambdaBL"]))
+    os.makedirs(args.output, exist_ok=True)
     write_tables(rows, args.output)
     plot(rows, args.output)
     with open(os.path.join(args.output, "sweepSummary.md")) as md:
