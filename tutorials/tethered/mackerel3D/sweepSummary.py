@@ -68,16 +68,7 @@ def summary(sweep_path, re, ebt_csv, seed_ebt_csv):
         "L = 1 m and U = 1 m/s the forces are C_F = F/(rho U^2 L^2) (seed 002 "
         "Eq. 20) and the powers P/(rho U^3 L^2). F > 0 is net thrust; T and "
         "D the thrust and drag parts (seed 002 Eqs. 16-17).", "",
-        "| St | f [Hz] | <F> | <T> | <D> | <Fp> | <Fv> | <P_in> "
-        "| eta_Froude | U/V |",
-        "|---|---|---|---|---|---|---|---|---|---|",
-    ]
-    for k in range(len(st)):
-        lines.append("| " + " | ".join(
-            "%.4g" % data[name][k] for name in
-            ("St", "f", "F", "T", "D", "Fp", "Fv", "Pin", "etaFroude", "slip")
-        ) + " |")
-    lines.append("")
+    ] + sweepTools.table(data)
     rigid = [k for k in range(len(st)) if st[k] == 0]
     if rigid and seed:
         k = rigid[0]

@@ -124,6 +124,23 @@ def row(case, st):
     return " ".join("%.8g" % values[name] for name in COLUMNS)
 
 
+def table(data, force="", power=""):
+    """The markdown table of the sweep's cycle means, one row per St, and a
+    blank line; force and power: the units written in the headings."""
+    f, p = (" " + force if force else ""), (" " + power if power else "")
+    lines = [
+        "| St | f [Hz] | <F>%s | <T>%s | <D>%s | <Fp>%s | <Fv>%s | <P_in>%s "
+        "| eta_Froude | U/V |" % (f, f, f, f, f, p),
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for k in range(len(data["St"])):
+        lines.append("| " + " | ".join(
+            "%.4g" % data[name][k] for name in
+            ("St", "f", "F", "T", "D", "Fp", "Fv", "Pin", "etaFroude", "slip")
+        ) + " |")
+    return lines + [""]
+
+
 def summary(sweep_path, re, ebt_csv=None):
     """summary.md beside sweep.dat."""
     data = read_sweep(sweep_path)
@@ -134,16 +151,7 @@ def summary(sweep_path, re, ebt_csv=None):
         "Cycle means over the last complete period of each run (St = 0: the "
         "time mean over the last L/U), per unit density (`rhoInf 1`), span "
         "0.1 L; F > 0 is net thrust.", "",
-        "| St | f [Hz] | <F> [N] | <T> [N] | <D> [N] | <Fp> [N] | <Fv> [N] "
-        "| <P_in> [W] | eta_Froude | U/V |",
-        "|---|---|---|---|---|---|---|---|---|---|",
-    ]
-    for k in range(len(st)):
-        lines.append("| " + " | ".join(
-            "%.4g" % data[name][k] for name in
-            ("St", "f", "F", "T", "D", "Fp", "Fv", "Pin", "etaFroude", "slip")
-        ) + " |")
-    lines.append("")
+    ] + table(data, force="[N]", power="[W]")
     if i is None:
         lines.append("No sign change of <F> over the St swept: no St*.")
     else:
