@@ -24,20 +24,9 @@ pass "mesh: $cells cells; checkMesh OK"
 
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "body volume, Re or St"
 import math, re, fishoutline, swimfoam
-log = open("log.checkMesh").read()
-total = float(re.search(r"Total volume = ([-0-9.e+]+?)\.?\s", log).group(1))
-stl = float(re.search(r"volume ([-0-9.e+]+) m\^3", open("log.swimGeometry").read()).group(1))
-V = fishoutline.volume(1, 0.1, 0.2, 0.8, 0.2, 0.02)
-n = 32
-polygon = n/(2*math.pi)*math.sin(2*math.pi/n)
-background = 7*1*2
-block = 1.344*0.32*0.384
-cut = background + block - total
-print(f"fishBody volume: closed form {V:.6e} m^3, STL {stl:.6e} "
-      f"({stl/(V*polygon) - 1:+.2e} against the polygon sections), "
-      f"cut out of the mesh {cut:.6e} ({cut/V - 1:+.2%})")
-assert abs(stl/(V*polygon) - 1) < 1e-3
-assert abs(cut/V - 1) < 0.03
+fishoutline.check_case_volumes(fishoutline.volume(1, 0.1, 0.2, 0.8, 0.2, 0.02),
+                               background=7*1*2,
+                               block=1.344*0.32*0.384)
 
 # Re and St from the case's own files
 nu = swimfoam.scalar("constant/transportProperties", "nu")

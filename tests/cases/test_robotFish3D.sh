@@ -22,25 +22,12 @@ grep -q "Mesh OK" log.checkMesh || fail "checkMesh of the merged mesh"
 cells=$(sed -n 's/^ *cells: *//p' log.checkMesh)
 pass "mesh: $cells cells; checkMesh OK"
 
-# Volumes: the outline's closed form; the STL's (a 32-gon in every section
-# holds (n/2 pi) sin(2 pi/n) of the ellipse); the body cut out of the mesh
-# = background box + overset block box - the merged mesh's volume
+# Volumes: the STL's and the mesh's against the closed form (fishoutline)
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "body volume"
-import math, re, fishoutline
-log = open("log.checkMesh").read()
-total = float(re.search(r"Total volume = ([-0-9.e+]+?)\.?\s", log).group(1))
-stl = float(re.search(r"volume ([-0-9.e+]+) m\^3", open("log.swimGeometry").read()).group(1))
-V = fishoutline.volume(0.3, 0.036, 0.06, 0.8, 0.06, 0.006)
-n = 32
-polygon = n/(2*math.pi)*math.sin(2*math.pi/n)
-background = 2.4*0.6*0.6
-block = (0.35845 + 0.045)*(2*0.0724)*(2*0.06205)
-cut = background + block - total
-print(f"fishBody volume: closed form {V:.6e} m^3, STL {stl:.6e} "
-      f"({stl/(V*polygon) - 1:+.2e} against the polygon sections), "
-      f"cut out of the mesh {cut:.6e} ({cut/V - 1:+.2%})")
-assert abs(stl/(V*polygon) - 1) < 1e-3
-assert abs(cut/V - 1) < 0.03
+import fishoutline
+fishoutline.check_case_volumes(fishoutline.volume(0.3, 0.036, 0.06, 0.8, 0.06, 0.006),
+                               background=2.4*0.6*0.6,
+                               block=(0.35845 + 0.045)*(2*0.0724)*(2*0.06205))
 PY
 pass "body volume: STL and mesh against the fishBody closed form"
 

@@ -3,6 +3,7 @@ travellingWave body wave, written from their definitions (the class
 headers' Description) independently of the C++, for the 3D fish case
 tests."""
 import math
+import re
 
 import numpy as np
 
@@ -30,6 +31,25 @@ def volume(length, width, height, peduncle, span, fin, n=400000):
     xi = (np.arange(n) + 0.5)/n
     ay, az = semi_axes(xi, width, height, peduncle, span, fin)
     return length*math.pi*float(np.mean(ay*az))
+
+
+def check_case_volumes(V, background, block, sections=32):
+    """The body volume of a meshed fish case (its log.swimGeometry and
+    log.checkMesh) against the closed form V: the STL's, whose sections are
+    n-gons holding (n/2 pi) sin(2 pi/n) of each ellipse, to 1e-3; the body
+    cut out of the mesh (background box + overset block box - the merged
+    mesh's volume) to 3 %."""
+    log = open("log.checkMesh").read()
+    total = float(re.search(r"Total volume = ([-0-9.e+]+?)\.?\s", log).group(1))
+    stl = float(re.search(r"volume ([-0-9.e+]+) m\^3",
+                          open("log.swimGeometry").read()).group(1))
+    polygon = sections/(2*math.pi)*math.sin(2*math.pi/sections)
+    cut = background + block - total
+    print(f"fishBody volume: closed form {V:.6e} m^3, STL {stl:.6e} "
+          f"({stl/(V*polygon) - 1:+.2e} against the polygon sections), "
+          f"cut out of the mesh {cut:.6e} ({cut/V - 1:+.2%})")
+    assert abs(stl/(V*polygon) - 1) < 1e-3
+    assert abs(cut/V - 1) < 0.03
 
 
 def lateral_shift(x, t, length, wavelength, frequency, envelope, ramp):
