@@ -108,3 +108,43 @@ grep -q "cannot read $c10/postProcessing/swimPerf/\*/cycles.dat" log.corrupt \
 [ ! -e "$c10/sweep.done" ] && ! ls "$c10"/log.fakeSwimSolver.* > /dev/null 2>&1 \
     || fail "the case with an unreadable table was run or marked done"
 pass "an unreadable swimPerf table stops its case with the file's name"
+
+# sweepSummary.py --results: the sweep's results file outlives the cases. A
+# synthetic second beat (f = 2 Hz, U = 0.8 m/s, F = 0.5 + 3 sin(2 pi f t))
+# replaces the file's row of the same (lambda, f); the file's other row is
+# kept as it was
+summaryDir=$dir/summary
+"$sweep" -lambda 2.5 -frequency 2 -dir "$summaryDir" > /dev/null 2>&1 || fail "sweep (write for the summary)"
+cs=$summaryDir/lambda2.5_f2
+mkdir -p "$cs/postProcessing/swimPerf/0"
+printf '# cycle tStart tEnd U Uresidual Pin etaFin etaFroude St Re steady\n0 0 0.5 0.4 0.3 2 0.1 0.2 0.9 2e5 0\n1 0.5 1 0.8 0.02 4 0.05 0.3 0.45 4e5 1\n' \
+    > "$cs/postProcessing/swimPerf/0/cycles.dat"
+"$SWIMFOAM_PYTHON" - "$cs/postProcessing/swimPerf/0/swimmingPerformance.dat" <<'PY'
+import math, sys
+with open(sys.argv[1], "w") as out:
+    out.write("# time U F Pin\n")
+    for i in range(1, 201):
+        t = i*0.005
+        F = 0.5 + 3*math.sin(4*math.pi*t)
+        out.write("%.6g 0.8 %.12g 4\n" % (t, F))
+PY
+results=$summaryDir/sweepResults.dat
+printf '# lambdaBL f beats steady U UBL Uc stride Uosc Famp FampRaw Pin PinAmp eta etaBook etaFroude St Re cpu steps\n5 1 10 1 0.6466 1.115 0.223 0.647 0.042 2.495 7.417 4.060 5.334 0.027 0.100 0.133 0.457 3.75e+05 1070 4058\n2.5 2 3 0 0.1000 0.172 0.069 0.050 0.500 1.000 1.000 1.000 1.000 0.010 nan 0.100 2.000 4.00e+04 10 100\n' \
+    > "$results"
+( cd "$summaryDir" && "$SWIMFOAM_PYTHON" "$SWIM_TOP/tutorials/selfPropelled/cownoseRay/sweepSummary.py" \
+      --dir "$summaryDir" --output "$summaryDir/out" --results "$results" > log.summary 2>&1 ) \
+    || { cat "$summaryDir/log.summary" >&2; fail "sweepSummary.py --results"; }
+"$SWIMFOAM_PYTHON" - "$results" "$summaryDir/out/sweepSummary.dat" <<'PY' || fail "sweepSummary.py --results: merged rows"
+import sys
+import swimfoam
+for path in sys.argv[1:]:
+    rows = swimfoam.read_table(path).records()
+    assert [(r["lambdaBL"], r["f"]) for r in rows] == [(5, 1), (2.5, 2)], rows
+    kept, new = rows
+    assert (kept["U"], kept["beats"], kept["steps"]) == (0.6466, 10, 4058), kept
+    assert (new["beats"], new["steady"], new["U"]) == (2, 1, 0.8), new
+    assert abs(new["stride"] - 0.4) < 1e-9 and abs(new["UBL"] - 0.8/0.58) < 1e-3, new
+    assert abs(new["Famp"] - 3) < 1e-3 and abs(new["FampRaw"] - 3) < 1e-3, new
+    assert new["St"] == 0.45 and new["Re"] == 4e5, new
+PY
+pass "sweepSummary.py --results: a case replaces its row, the other row is kept (U, stride, force amplitude)"

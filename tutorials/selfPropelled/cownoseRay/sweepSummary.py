@@ -30,14 +30,21 @@ fin, doubled for the left one (the forward gait is mirror-symmetric);
 etaFroude = <T>U/(<T>U + <P_lat>).
 
 Writes sweepSummary.md (a markdown table), sweepSummary.dat (the same
-numbers, whitespace separated, one header line of column names) and the
+numbers, whitespace separated, one commented header line of column names:
+swimfoam.read_table reads it) and the
 figures sweepSpeed.png (U against lambda at 1 Hz and against f at
 lambda = 2.5 BL), sweepForce.png (force amplitude against f with the
 least-squares fit a f^2) and sweepEfficiency.png (efficiency against
 lambda, f and U/c), like the book's Figs. 4.14-4.19.
 
+With --results FILE (a table like sweepSummary.dat) the rows of FILE are
+read first, a case found in --dir replaces the row of the same (lambda, f),
+and the merged rows are written back to FILE and tabulated: the sweep's
+results outlive the case directories (the tutorial keeps the coarse mesh's
+in sweepResults.dat), and a sweep continued elsewhere adds to them.
+
 Usage:
-    sweepSummary.py [--dir sweep.cases] [--output DIR]
+    sweepSummary.py [--dir sweep.cases] [--output DIR] [--results FILE]
 """
 
 import argparse
@@ -164,12 +171,42 @@ def summarise(case):
     }
 
 
-def write_tables(rows, output):
-    names = [n for n, _ in COLUMNS]
-    with open(os.path.join(output, "sweepSummary.dat"), "w") as dat:
-        dat.write(" ".join(names) + "\n")
+def write_dat(rows, path):
+    with open(path, "w") as dat:
+        dat.write("# " + " ".join(n for n, _ in COLUMNS) + "\n")
         for r in rows:
             dat.write(" ".join(fmt % r[n] for n, fmt in COLUMNS) + "\n")
+
+
+def read_results(path):
+    """The rows of a results file written by write_dat ([] if absent)."""
+    if not os.path.exists(path):
+        return []
+    table = swimfoam.read_table(path)
+    missing = [n for n, _ in COLUMNS if n not in table.names]
+    if missing:
+        raise SystemExit("sweepSummary.py: %s has no column %s"
+                         % (path, ", ".join(missing)))
+    return [{n: int(round(r[n])) if fmt == "%d" else r[n]
+             for n, fmt in COLUMNS} for r in table.records()]
+
+
+def same_case(a, b):
+    return abs(a["lambdaBL"] - b["lambdaBL"]) < 1e-3*b["lambdaBL"] \
+        and abs(a["f"] - b["f"]) < 1e-6*b["f"]
+
+
+def merge(previous, new):
+    """previous's rows, each replaced by the row of new for the same case,
+    and new's other rows."""
+    merged = [next((n for n in new if same_case(n, p)), p) for p in previous]
+    merged += [n for n in new if not any(same_case(n, p) for p in previous)]
+    return merged
+
+
+def write_tables(rows, output):
+    names = [n for n, _ in COLUMNS]
+    write_dat(rows, os.path.join(output, "sweepSummary.dat"))
     with open(os.path.join(output, "sweepSummary.md"), "w") as md:
         md.write("| " + " | ".join(HEADINGS[n] for n in names) + " |\n")
         md.write("|" + "---|"*len(names) + "\n")
@@ -248,10 +285,16 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--dir", default="sweep.cases")
     parser.add_argument("--output", default=".")
+    parser.add_argument("--results", default=None)
     args = parser.parse_args()
     rows = [r for r in (summarise(c) for c in
                         sorted(glob.glob(os.path.join(args.dir, "lambda*_f*"))))
             if r is not None]
+    if args.results:
+        rows = merge(read_results(args.results), rows)
+        if rows:
+            write_dat(sorted(rows, key=lambda r: (r["f"], r["lambdaBL"])),
+                      args.results)
     if not rows:
         raise SystemExit("sweepSummary.py: no case with a complete beat in %s"
                          % args.dir)
