@@ -129,10 +129,11 @@ with open(sys.argv[1], "w") as out:
         out.write("%.6g 0.8 %.12g 4\n" % (t, F))
 PY
 results=$summaryDir/sweepResults.dat
+printf 'before\n<!-- sweep table: sweepSummary.py -->\n| old |\n<!-- end of sweep table -->\nafter\n' > "$summaryDir/README.md"
 printf '# lambdaBL f beats steady U UBL Uc stride Uosc Famp FampRaw Pin PinAmp eta etaBook etaFroude St Re cpu steps\n5 1 10 1 0.6466 1.115 0.223 0.647 0.042 2.495 7.417 4.060 5.334 0.027 0.100 0.133 0.457 3.75e+05 1070 4058\n2.5 2 3 0 0.1000 0.172 0.069 0.050 0.500 1.000 1.000 1.000 1.000 0.010 nan 0.100 2.000 4.00e+04 10 100\n' \
     > "$results"
 ( cd "$summaryDir" && "$SWIMFOAM_PYTHON" "$SWIM_TOP/tutorials/selfPropelled/cownoseRay/sweepSummary.py" \
-      --dir "$summaryDir" --output "$summaryDir/out" --results "$results" > log.summary 2>&1 ) \
+      --dir "$summaryDir" --output "$summaryDir/out" --results "$results" --readme "$summaryDir/README.md" > log.summary 2>&1 ) \
     || { cat "$summaryDir/log.summary" >&2; fail "sweepSummary.py --results"; }
 "$SWIMFOAM_PYTHON" - "$results" "$summaryDir/out/sweepSummary.dat" <<'PY' || fail "sweepSummary.py --results: merged rows"
 import sys
@@ -148,3 +149,8 @@ for path in sys.argv[1:]:
     assert new["St"] == 0.45 and new["Re"] == 4e5, new
 PY
 pass "sweepSummary.py --results: a case replaces its row, the other row is kept (U, stride, force amplitude)"
+[ "$(sed -n '1,2p;$p' "$summaryDir/README.md" | tr '\n' ' ')" = "before <!-- sweep table: sweepSummary.py --> after " ] \
+    && sed -n 3,6p "$summaryDir/README.md" | cmp -s - "$summaryDir/out/sweepSummary.md" \
+    && [ "$(sed -n 7p "$summaryDir/README.md")" = "<!-- end of sweep table -->" ] \
+    || fail "--readme: the table between the markers: $(cat "$summaryDir/README.md")"
+pass "sweepSummary.py --readme replaces the table between its markers, the rest kept"

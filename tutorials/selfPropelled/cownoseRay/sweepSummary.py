@@ -43,8 +43,13 @@ and the merged rows are written back to FILE and tabulated: the sweep's
 results outlive the case directories (the tutorial keeps the coarse mesh's
 in sweepResults.dat), and a sweep continued elsewhere adds to them.
 
+With --readme FILE the markdown table also replaces the lines between
+the markers "<!-- sweep table: sweepSummary.py -->" and
+"<!-- end of sweep table -->" of FILE (the tutorial's README).
+
 Usage:
     sweepSummary.py [--dir sweep.cases] [--output DIR] [--results FILE]
+                    [--readme README.md]
 """
 
 import argparse
@@ -215,6 +220,22 @@ def write_tables(rows, output):
                      + " |\n")
 
 
+TABLE_BEGIN = "<!-- sweep table: sweepSummary.py -->"
+TABLE_END = "<!-- end of sweep table -->"
+
+
+def replace_table(readme, table):
+    """FILE with the lines between its table markers replaced by table."""
+    with open(readme) as f:
+        text = f.read()
+    begin, end = text.find(TABLE_BEGIN), text.find(TABLE_END)
+    if begin < 0 or end < begin:
+        raise SystemExit("sweepSummary.py: %s has no lines '%s' ... '%s'"
+                         % (readme, TABLE_BEGIN, TABLE_END))
+    with open(readme, "w") as f:
+        f.write(text[:begin + len(TABLE_BEGIN)] + "\n" + table + text[end:])
+
+
 def plot(rows, output):
     atF1 = sorted((r for r in rows if abs(r["f"] - 1) < 1e-9),
                   key=lambda r: r["lambdaBL"])
@@ -286,6 +307,7 @@ def main():
     parser.add_argument("--dir", default="sweep.cases")
     parser.add_argument("--output", default=".")
     parser.add_argument("--results", default=None)
+    parser.add_argument("--readme", default=None)
     args = parser.parse_args()
     rows = [r for r in (summarise(c) for c in
                         sorted(glob.glob(os.path.join(args.dir, "lambda*_f*"))))
@@ -303,7 +325,10 @@ def main():
     write_tables(rows, args.output)
     plot(rows, args.output)
     with open(os.path.join(args.output, "sweepSummary.md")) as md:
-        print(md.read(), end="")
+        table = md.read()
+    if args.readme:
+        replace_table(args.readme, table)
+    print(table, end="")
 
 
 if __name__ == "__main__":
