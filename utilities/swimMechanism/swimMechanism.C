@@ -68,10 +68,11 @@ Usage
 #include "OFstream.H"
 #include "mechanismSynthesis.H"
 #include "fourBarSynthesis.H"
+#include "caseKinematics.H"
 #include "mathematicalConstants.H"
+#include "unitConversion.H"
 
 using namespace Foam;
-using constant::mathematical::pi;
 using constant::mathematical::twoPi;
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -79,34 +80,10 @@ using constant::mathematical::twoPi;
 namespace
 {
 
-scalar deg(const scalar rad)
-{
-    return rad*180/pi;
-}
-
-
 //- The kinematics dictionary of the case, with its ramp dropped
 dictionary readKinematics(const Time& runTime)
 {
-    const fileName file = runTime.path()/runTime.constant()/"dynamicMeshDict";
-    if (!isFile(file))
-    {
-        FatalErrorInFunction
-            << "Cannot find " << file << ": the fin kinematics are read from"
-            << " its swimmerMotionCoeffs/kinematics" << exit(FatalError);
-    }
-    IFstream is(file);
-    const dictionary meshDict(is);
-    const dictionary* coeffs = meshDict.findDict("swimmerMotionCoeffs");
-    const dictionary* kin = coeffs ? coeffs->findDict("kinematics") : nullptr;
-    if (!kin)
-    {
-        FatalIOErrorInFunction(meshDict)
-            << "No swimmerMotionCoeffs/kinematics in " << file
-            << exit(FatalIOError);
-    }
-
-    dictionary kinematics(*kin);
+    dictionary kinematics(caseKinematics(runTime));
     dictionary noRamp;
     noRamp.add("type", "none");
     kinematics.set("ramp", noRamp);
@@ -274,9 +251,9 @@ int main(int argc, char *argv[])
             << "    lengths " << L << " m (sum " << m.chain.totalLength()*span
             << " m = span), a = " << m.chain.a()*span << " m, b = "
             << m.chain.b()*span << " m" << nl
-            << "    alpha = " << deg(m.amplitude) << " deg sin(omega t + "
-            << deg(m.phase) << " deg), phase shift from the first "
-            << deg(shift) << " deg" << nl
+            << "    alpha = " << radToDeg(m.amplitude) << " deg sin(omega t + "
+            << radToDeg(m.phase) << " deg), phase shift from the first "
+            << radToDeg(shift) << " deg" << nl
             << "    area error S (Eq. 9) " << m.areaDifference
             << " (unit span, " << nTimes << " instants), mean per instant "
             << m.areaDifference/nTimes << "; enclosed area "
@@ -285,7 +262,7 @@ int main(int argc, char *argv[])
             << "    four-bar: crank " << fb.linkage.crank() << ", coupler "
             << fb.linkage.coupler() << ", rocker " << fb.linkage.rocker()
             << ", ground " << fb.linkage.ground() << " m; alpha error RMS "
-            << deg(fb.rmsError) << " deg, max " << deg(fb.maxError) << " deg"
+            << radToDeg(fb.rmsError) << " deg, max " << radToDeg(fb.maxError) << " deg"
             << nl << "    (" << m.evaluations + fb.evaluations
             << " objective evaluations)" << endl;
 
@@ -293,14 +270,14 @@ int main(int argc, char *argv[])
             << name << ' ' << xi << ' ' << m.chain.nLinks() << ' '
             << L[0] << ' ' << L[1] << ' ' << L[2] << ' '
             << m.chain.a()*span << ' ' << m.chain.b()*span << ' '
-            << deg(m.amplitude) << ' ' << deg(m.phase) << ' ' << deg(shift)
+            << radToDeg(m.amplitude) << ' ' << radToDeg(m.phase) << ' ' << radToDeg(shift)
             << ' ' << m.areaDifference << ' '
             << m.areaDifference*sqr(span) << ' '
             << m.enclosedArea*sqr(span) << ' ' << m.maxTipError*span << ' '
             << fb.linkage.crank() << ' ' << fb.linkage.coupler() << ' '
             << fb.linkage.rocker() << ' ' << fb.linkage.ground() << ' '
-            << deg(fb.crankOffset) << ' ' << deg(fb.rmsError) << ' '
-            << deg(fb.maxError) << '\n';
+            << radToDeg(fb.crankOffset) << ' ' << radToDeg(fb.rmsError) << ' '
+            << radToDeg(fb.maxError) << '\n';
 
         // Shapes over the beat, dimensional
         OFstream shapes(outDir/("shapes_" + name + ".dat"));
@@ -336,8 +313,8 @@ int main(int argc, char *argv[])
         {
             const scalar psi = twoPi*j/360;
             fourBar
-                << deg(psi) << ' ' << deg(m.amplitude*std::sin(psi)) << ' '
-                << deg(fb.alpha(psi)) << '\n';
+                << radToDeg(psi) << ' ' << radToDeg(m.amplitude*std::sin(psi)) << ' '
+                << radToDeg(fb.alpha(psi)) << '\n';
         }
     }
 

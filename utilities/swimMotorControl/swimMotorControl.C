@@ -49,6 +49,7 @@ Usage
 #include "OFstream.H"
 #include "motorSynchronisation.H"
 #include "mathematicalConstants.H"
+#include "unitConversion.H"
 
 #include <Eigen/Eigenvalues>
 
@@ -61,12 +62,6 @@ namespace
 {
 
 typedef motorSynchronisation ms;
-
-scalar deg(const scalar rad)
-{
-    return rad*180/pi;
-}
-
 
 scalar largestError(const ms::sample& s)
 {
@@ -237,7 +232,7 @@ int main(int argc, char *argv[])
         {
             Info<< nl << "    disturbance " << disturbanceStart << " - "
                 << disturbanceEnd << " s: largest error "
-                << deg(disturbancePeak) << " deg; below " << tol
+                << radToDeg(disturbancePeak) << " deg; below " << tol
                 << " deg again from t = " << afterDisturbance << " s";
         }
         Info<< nl << "    last beat, mean errors [deg]: in-fin";
@@ -247,7 +242,7 @@ int main(int argc, char *argv[])
             {
                 Info<< "; across fins";
             }
-            Info<< ' ' << deg(mean[j]/max(n, 1));
+            Info<< ' ' << radToDeg(mean[j]/max(n, 1));
         }
         Info<< nl << "    (" << history.size() << " samples)" << endl;
 
@@ -260,9 +255,9 @@ int main(int argc, char *argv[])
         for (const ms::sample& s : history)
         {
             os << s.time;
-            for (const scalar x : s.angle) os << ' ' << deg(x);
+            for (const scalar x : s.angle) os << ' ' << radToDeg(x);
             for (const scalar x : s.speed) os << ' ' << x;
-            for (const scalar x : s.error) os << ' ' << deg(x);
+            for (const scalar x : s.error) os << ' ' << radToDeg(x);
             os << '\n';
         }
     }

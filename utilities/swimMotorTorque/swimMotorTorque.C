@@ -83,7 +83,9 @@ Usage
 #include "mechanismDynamics.H"
 #include "regionLoadTable.H"
 #include "kinematicsInput.H"
+#include "caseKinematics.H"
 #include "mathematicalConstants.H"
+#include "unitConversion.H"
 
 #include <sstream>
 
@@ -95,12 +97,6 @@ using constant::mathematical::twoPi;
 
 namespace
 {
-
-scalar deg(const scalar rad)
-{
-    return rad*180/pi;
-}
-
 
 //- One row of swimMechanism's table, lengths in m, angles in rad
 struct mechanismRow
@@ -226,31 +222,6 @@ List<mechanismRow> readMechanismTable(const fileName& file)
 }
 
 
-//- The case's kinematics dictionary (constant/dynamicMeshDict)
-dictionary readKinematics(const Time& runTime)
-{
-    const fileName file = runTime.path()/runTime.constant()/"dynamicMeshDict";
-    if (!isFile(file))
-    {
-        FatalErrorInFunction
-            << "Cannot find " << file << ": the fin kinematics (frequency,"
-            << " rootOffset, span) are read from its"
-            << " swimmerMotionCoeffs/kinematics" << exit(FatalError);
-    }
-    IFstream is(file);
-    const dictionary meshDict(is);
-    const dictionary* coeffs = meshDict.findDict("swimmerMotionCoeffs");
-    const dictionary* kin = coeffs ? coeffs->findDict("kinematics") : nullptr;
-    if (!kin)
-    {
-        FatalIOErrorInFunction(meshDict)
-            << "No swimmerMotionCoeffs/kinematics in " << file
-            << exit(FatalIOError);
-    }
-    return *kin;
-}
-
-
 //- One non-negative value per link
 List<scalar> readPerLink
 (
@@ -342,7 +313,7 @@ int main(int argc, char *argv[])
     const range anyValue{-GREAT, GREAT, true, true};
 
     // The kinematics the mechanisms were synthesised for and the CFD ran
-    const dictionary kin(readKinematics(runTime));
+    const dictionary kin(caseKinematics(runTime));
     const scalar f = read(kin, "frequency", positive());
     const scalar rootOffset = readOrDefault(kin, "rootOffset", 0, nonNegative());
     const scalar span = read(kin, "span", positive());
@@ -492,8 +463,8 @@ int main(int argc, char *argv[])
         {
             FatalIOErrorInFunction(dict)
                 << "Mechanism '" << row.name << "': its four-bar misses the"
-                << " drive alpha = X sin(psi) by up to " << deg(driveError)
-                << " deg, the table says " << deg(row.fourBarMax)
+                << " drive alpha = X sin(psi) by up to " << radToDeg(driveError)
+                << " deg, the table says " << radToDeg(row.fourBarMax)
                 << " deg: keyword 'assembly' (" << assembly << ") is not the"
                 << " one swimMechanism used" << exit(FatalIOError);
         }
@@ -587,7 +558,7 @@ int main(int argc, char *argv[])
             {
                 FatalIOErrorInFunction(mechDicts)
                     << "Mechanism '" << table[i].name << "' cannot close at"
-                    << " t = " << t << " s (alpha = " << deg(m.alpha(psi))
+                    << " t = " << t << " s (alpha = " << radToDeg(m.alpha(psi))
                     << " deg): its sliders lose the links"
                     << exit(FatalIOError);
             }
@@ -651,8 +622,8 @@ int main(int argc, char *argv[])
         os  << times[s];
         forAll(table, i)
         {
-            os  << ' ' << deg(psiOf[i][s]) << ' '
-                << deg(motors[i].alpha(psiOf[i][s])) << ' ' << tauLoad[i][s]
+            os  << ' ' << radToDeg(psiOf[i][s]) << ' '
+                << radToDeg(motors[i].alpha(psiOf[i][s])) << ' ' << tauLoad[i][s]
                 << ' ' << tauWeight[i][s] << ' ' << tauInertia[i][s] << ' '
                 << tau[i][s] << ' ' << tau[i][s]*omega << ' '
                 << tauInPhase[i][s];
