@@ -293,9 +293,21 @@ def plot(rows, output):
     a2.set_xlabel("f [Hz] (λ = 2.5 BL)")
     for r in rows:
         a3.plot(r["Uc"], r["etaBook"], "k" + marker(r))
+    uc = np.array([r["Uc"] for r in rows])
+    eta = np.array([r["etaBook"] for r in rows])
+    fine = np.isfinite(eta)
+    if np.count_nonzero(fine) >= 3:
+        # the book's Fig. 4.19: efficiency linear in U/c
+        slope, offset = np.polyfit(uc[fine], eta[fine], 1)
+        r2 = np.corrcoef(uc[fine], eta[fine])[0, 1]**2
+        x = np.linspace(0, uc[fine].max()*1.05, 2)
+        a3.plot(x, offset + slope*x, "r:",
+                label="%.3g + %.3g U/c (R² %.3f)" % (offset, slope, r2))
+        a3.legend()
     a3.set_xlabel("U/c")
     for a in (a1, a2, a3):
         a.set_ylabel("η, the book's (fins' pressure thrust)")
+        a.set_ylim(bottom=0)
         a.grid(True, alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(output, "sweepEfficiency.png"), dpi=110)
