@@ -6,26 +6,13 @@ outline of IBAMR's eel2d (round snout, straight taper) and NACA 00tt, and
 the section properties (area, centroid, second moments) that set the mass
 and inertia of a neutrally buoyant body (run by ctest as "python: swimfoam")."""
 
-import importlib.machinery
-import importlib.util
 import math
-import os
 
 import pytest
 
-SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                      os.pardir, os.pardir, "scripts", "swimFoilCGrid")
+import scripts  # utilities/scripts as modules (this folder)
 
-
-def load_script():
-    loader = importlib.machinery.SourceFileLoader("swimFoilCGrid", SCRIPT)
-    spec = importlib.util.spec_from_loader("swimFoilCGrid", loader)
-    module = importlib.util.module_from_spec(spec)
-    loader.exec_module(module)
-    return module
-
-
-grid = load_script()
+grid = scripts.load("swimFoilCGrid")
 
 
 def test_eel_half_width_closed_form():

@@ -8,28 +8,15 @@ cut): the number, signs and positions of the cores, the spacings L_f, a_f
 and the alternating one, the circulation, the threshold and window options
 and the messages for bad input."""
 
-import importlib.machinery
-import importlib.util
 import os
 
 import numpy as np
 import pytest
 
+import scripts  # utilities/scripts as modules (this folder)
 import swimfoam
 
-SCRIPT = os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                      os.pardir, os.pardir, "scripts", "swimVortexCores")
-
-
-def load_script():
-    loader = importlib.machinery.SourceFileLoader("swimVortexCores", SCRIPT)
-    spec = importlib.util.spec_from_loader("swimVortexCores", loader)
-    module = importlib.util.module_from_spec(spec)
-    loader.exec_module(module)
-    return module
-
-
-vc = load_script()
+vc = scripts.load("swimVortexCores")
 
 # The street: L between vortices of one row, rows at v = +-A/2, staggered
 # by L/2; Gaussian vortices omega = G/(pi rc^2) exp(-r^2/rc^2)
