@@ -326,13 +326,12 @@ def main():
             if r is not None]
     if args.results:
         rows = merge(read_results(args.results), rows)
-        if rows:
-            write_dat(sorted(rows, key=lambda r: (r["f"], r["lambdaBL"])),
-                      args.results)
     if not rows:
         raise SystemExit("sweepSummary.py: no case with a complete beat in %s"
                          % args.dir)
     rows.sort(key=lambda r: (r["f"], r["lambdaBL"]))
+    if args.results:
+        write_dat(rows, args.results)
     os.makedirs(args.output, exist_ok=True)
     write_tables(rows, args.output)
     plot(rows, args.output)

@@ -210,7 +210,7 @@ def plot(pairs):
     ax.axhline(0, color="0.5", lw=0.6)
     ax.set_xlabel("St = f A/U")
     ax.set_ylabel("cycle-mean force [N per kg/m$^3$]  (> 0 thrust)")
-    ax.set_title("mackerelStrouhalSweep: tethered carangiform swimmer")
+    ax.set_title("tethered carangiform swimmer: cycle-mean force against St")
     ax.legend(fontsize="small")
     ax.grid(True, lw=0.3)
     fig.tight_layout()
