@@ -33,6 +33,9 @@ prepareCase() {
 stopTime() {
     grep -q "the body-fluid coupling diverges at time" "$1" || { tail -20 "$1" >&2; fail "$1: no divergence message"; }
     grep -q "explicitly" "$1" && grep -q "run overSwimFoam" "$1" || fail "$1: the message lacks cause or remedy"
+    # the flow's own blow-up and its remedy (robotFish3D README, "Schemes")
+    grep -q "the flow itself blowing up" "$1" && grep -q "unbounded nut" "$1" \
+        || fail "$1: the message lacks the flow's blow-up as a cause"
     local t a
     t=$(sed -n 's/.*diverges at time \([-0-9.e+]*\): body acceleration .*/\1/p' "$1" | head -1)
     a=$(sed -n 's/.*: body acceleration \([-0-9.e+]*\) m\/s^2 (bound maxAcceleration \([-0-9.e+]*\)).*/\1 \2/p' "$1" | head -1)

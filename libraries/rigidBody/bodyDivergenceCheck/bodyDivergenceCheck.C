@@ -83,8 +83,12 @@ void Foam::bodyDivergenceCheck::check
         << " m, fluid force " << force << " N, moment " << moment << " N m."
         << nl << "Likely causes: a light body coupled explicitly (the stock"
         << " overPimpleDyMFoam updates the body once per time step, unstable"
-        << " when the fluid's added mass exceeds the body's mass), or a"
-        << " kinematics amplitude too large for the mesh and time step." << nl
+        << " when the fluid's added mass exceeds the body's mass), a"
+        << " kinematics amplitude too large for the mesh and time step, or"
+        << " the flow itself blowing up (the fluid force then huge across the"
+        << " swimming direction too, the Courant number jumping in one step:"
+        << " look for an unbounded nut or k; bounded schemes such as upwind"
+        << " for the turbulence fields, a smaller maxCo)." << nl
         << "What to do: run overSwimFoam (strong coupling: the body is"
         << " iterated with the flow in every outer corrector, body/coupling"
         << " with Aitken relaxation; lower its initialRelaxation if the"
