@@ -115,14 +115,16 @@ def write_table(results, path):
             "CD", "CF", "CTw", "St", "Re", "Ures", "change", "steady",
             "cycles")
     with open(path, "w") as out:
-        out.write("# robotFishCounterflow sweep (robotFishResults.py): the"
+        out.write("# robot fish runs (robotFishResults.py): the"
                   " last complete period of each case\n")
         out.write("# f [Hz], Uc inlet speed [m/s] (0 still water), U ground"
                   " speed [m/s], Uw = U + Uc speed through the water [m/s],\n"
-                  "# t90 time to 90 %% of U [s], tacc1 start of the periods"
-                  " within 1 %% of U [s], etaF Froude efficiency (ground\n"
+                  "# t90 time to 90 % of U [s], tacc1 start of the periods"
+                  " within 1 % of U [s], etaF Froude efficiency (ground\n"
                   "# speed), etaFw (water speed), CT CD CF thrust, drag, net"
-                  " force / (1/2 rho U^2 BL span), CTw at Uw, St = f App/Uw,\n"
+                  " force coefficients of swimPerf (its coefficients/q:"
+                  " 2D 1/2 rho U^2 BL span, 3D 1/2 rho U^2 BL^2),\n"
+                  "# CTw at Uw, St = f App/Uw,\n"
                   "# Re = Uw BL/nu, Ures residual oscillation of U, change of"
                   " <U> from the period before, steady flag, cycles run\n")
         out.write("# " + " ".join(cols) + "\n")
@@ -149,7 +151,7 @@ def write_markdown(results, path):
                           fmt(100*r["change"], "%+.2f %%")))
 
 
-def plot(results, path):
+def plot(results, path, title):
     fig, ax = plt.subplots(figsize=(8, 4.2))
     for k, r in enumerate(results):
         ts = [b["time"] for b in r["body"]]
@@ -160,7 +162,7 @@ def plot(results, path):
     ax.axhline(0, color="0.6", lw=0.6)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("ground speed U/BL [1/s]  (> 0 head first)")
-    ax.set_title("robotFishCounterflow: speed from rest")
+    ax.set_title(title)
     ax.legend(loc="lower right", fontsize="small")
     ax.grid(True, lw=0.3)
     fig.tight_layout()
@@ -173,6 +175,8 @@ def main():
     parser.add_argument("--plot", help="speed-history image to write")
     parser.add_argument("--table", help="whitespace table to write")
     parser.add_argument("--markdown", help="markdown table to write")
+    parser.add_argument("--title", default="robot fish: speed from rest",
+                        help="the plot's title (say the dimension and mesh)")
     args = parser.parse_args()
 
     results = sorted((analyse(c) for c in args.cases),
@@ -207,7 +211,7 @@ def main():
         write_markdown(results, args.markdown)
         print("wrote %s" % args.markdown)
     if args.plot:
-        plot(results, args.plot)
+        plot(results, args.plot, args.title)
         print("wrote %s" % args.plot)
 
 
