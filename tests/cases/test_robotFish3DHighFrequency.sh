@@ -26,7 +26,7 @@ run "$solver"
 
 maxCo=$(foamDictionary -entry maxCo -value system/controlDict)
 "$SWIMFOAM_PYTHON" - "$endTime" "$maxCo" <<'PY' || fail "3 Hz run"
-import re, sys, numpy as np, swimfoam
+import re, subprocess, sys, numpy as np, swimfoam
 end, maxCo = float(sys.argv[1]), float(sys.argv[2])
 log = open("log.overPimpleDyMFoam").read()
 co = np.array([float(c) for c in
@@ -38,7 +38,16 @@ lines = open("postProcessing/nutRange/0/fieldMinMax.dat").read().splitlines()
 names = [c.strip() for c in lines[1].lstrip("#").split("\t")]
 nut = np.array([[float(c[names.index("Time")]), float(c[names.index("max")])]
                 for c in (l.split("\t") for l in lines if not l.startswith("#"))])
-f, tailAmplitude, L = 3.0, 0.1*0.3, 0.3
+# the case's own kinematics: f, BL and the envelope a(x) = sum c_k x^k at
+# the tail (x = 1), in BL
+f = swimfoam.scalar("constant/caseSettings", "frequency")
+kin = "constant/dynamicMeshDict"
+L = swimfoam.scalar(kin, "swimmerMotionCoeffs/kinematics/length")
+envelope = subprocess.run(["foamDictionary", "-entry",
+                           "swimmerMotionCoeffs/kinematics/envelope", "-value", kin],
+                          capture_output=True, text=True, check=True).stdout
+tailAmplitude = L*sum(float(c) for c, _ in re.findall(r"\(\s*(\S+)\s+(\S+)\s*\)", envelope))
+assert abs(f - 3) < 1e-12 and tailAmplitude > 0, (f, envelope)
 nutBound = 2*np.pi*f*tailAmplitude*L
 tailAcceleration = (2*np.pi*f)**2*tailAmplitude
 print(f"{len(t)} steps to t = {t[-1]:.4f} s; max Courant {co.max():.3f} (maxCo {maxCo:g}); "
