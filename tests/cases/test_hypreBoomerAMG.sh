@@ -5,7 +5,8 @@
 #      gives the exact solution T = 2x - 1 at the cell centres (the
 #      discretisation is exact for a linear field) to 1e-9, in at most 1/4
 #      of the iterations of PCG + DIC to the same tolerance; a control out
-#      of range stops the run with its keyword and range;
+#      of range or an unknown parallel mode stops the run with its keyword
+#      and the accepted values;
 #  (b) the cownose ray tutorial (overset, v1912's extended addressing with
 #      the donor-acceptor rows), 3 steps with p solved to 1e-9 (relTol 0):
 #      PBiCGStab + hypreBoomerAMG gives the fields of PBiCGStab + DILU to
@@ -62,6 +63,16 @@ fi
 grep -q "strongThreshold 1.5 out of range; accepted: 0 < strongThreshold < 1" log.laplacianFoam.bad \
     || { tail log.laplacianFoam.bad; fail "no message naming strongThreshold and its range"; }
 pass "strongThreshold out of range: stops with the keyword and its range"
+
+# An unknown parallel mode stops the run, naming the keyword and the modes
+foamDictionary system/fvSolution -entry solvers/T/preconditioner \
+    -set "{ preconditioner hypreBoomerAMG; parallel local; }" > /dev/null
+if laplacianFoam > log.laplacianFoam.badParallel 2>&1; then
+    fail "parallel local accepted"
+fi
+grep -q "parallel 'local' unknown; accepted: 2(blockJacobi global)" log.laplacianFoam.badParallel \
+    || { tail log.laplacianFoam.badParallel; fail "no message naming parallel and its modes"; }
+pass "unknown parallel mode: stops with the keyword and the modes"
 
 # (b) The ray, overset
 freshCase "$SWIM_TOP/tutorials/selfPropelled/cownoseRay" rayAMG

@@ -5,15 +5,22 @@
 \*---------------------------------------------------------------------------*/
 
 #include "hypreAMGHierarchy.H"
+#include "processorCouplings.H"
+#include "lduInterfaceFieldPtrsList.H"
 #include "Time.H"
 #include "objectRegistry.H"
 #include "UPstream.H"
+#include "PstreamReduceOps.H"
 #include "profiling.H"
 
 #include <mpi.h>
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
 #include <_hypre_parcsr_mv.h>
+
+#include <algorithm>
+#include <utility>
+#include <vector>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -28,6 +35,13 @@ Foam::hypreAMGHierarchy::reuseNames
     { reuse::matrix, "matrix" },
     { reuse::timeStep, "timeStep" },
     { reuse::never, "never" },
+});
+
+const Foam::Enum<Foam::hypreAMGHierarchy::parallelMode>
+Foam::hypreAMGHierarchy::parallelModeNames
+({
+    { parallelMode::global, "global" },
+    { parallelMode::blockJacobi, "blockJacobi" },
 });
 
 
@@ -51,12 +65,16 @@ const Foam::HashTable<int> relaxTypes
     { "l1GaussSeidel", 8 }
 });
 
-int readChoice
+// A named choice: choices (a HashTable of hypre's numbers or an Enum) maps
+// the name to its value; an unknown name stops with the keyword and the
+// accepted names
+template<class Choices, class Value>
+Value readChoice
 (
     const Foam::dictionary& dict,
     const char* key,
-    const Foam::HashTable<int>& choices,
-    const int deflt
+    const Choices& choices,
+    const Value deflt
 )
 {
     using namespace Foam;
@@ -143,9 +161,9 @@ Foam::hypreAMGHierarchy::controls::controls(const dictionary& dict)
         readCount(dict, "aggressiveLevels", 0, aggressiveLevels);
     maxLevels = readCount(dict, "maxLevels", 1, maxLevels);
     cycles = readCount(dict, "cycles", 1, cycles);
-    setupReuse =
-        reuseNames.getOrDefault("setupReuse", dict, setupReuse);
+    setupReuse = readChoice(dict, "setupReuse", reuseNames, setupReuse);
     setupInterval = readCount(dict, "setupInterval", 1, setupInterval);
+    parallel = readChoice(dict, "parallel", parallelModeNames, parallel);
 }
 
 
@@ -160,7 +178,8 @@ bool Foam::hypreAMGHierarchy::controls::operator==(const controls& c) const
      && maxLevels == c.maxLevels
      && cycles == c.cycles
      && setupReuse == c.setupReuse
-     && setupInterval == c.setupInterval;
+     && setupInterval == c.setupInterval
+     && parallel == c.parallel;
 }
 
 
@@ -175,8 +194,15 @@ void Foam::hypreAMGHierarchy::clear()
 }
 
 
-bool Foam::hypreAMGHierarchy::reusable(const lduMatrix& m) const
+bool Foam::hypreAMGHierarchy::global() const
 {
+    return controls_.parallel == parallelMode::global && UPstream::parRun();
+}
+
+
+bool Foam::hypreAMGHierarchy::reusable(const lduMatrix::solver& sol) const
+{
+    const lduMatrix& m = sol.matrix();
     if (!amg_ || controls_.setupReuse == reuse::never)
     {
         return false;
@@ -203,12 +229,17 @@ bool Foam::hypreAMGHierarchy::reusable(const lduMatrix& m) const
     return
         m.diag() == diag_
      && m.upper() == upper_
-     && m.lower() == lower_;
+     && m.lower() == lower_
+     && (
+            !global()
+         || processorCouplings::coefficients(sol) == couplings_
+        );
 }
 
 
-void Foam::hypreAMGHierarchy::setup(const lduMatrix& m)
+void Foam::hypreAMGHierarchy::setup(const lduMatrix::solver& sol)
 {
+    const lduMatrix& m = sol.matrix();
     addProfiling(setup, "hypreBoomerAMG::setup");
     initHypre();
     clear();
@@ -228,8 +259,23 @@ void Foam::hypreAMGHierarchy::setup(const lduMatrix& m)
     lower_ = lower;
     setupTimeIndex_ = m.mesh().thisDb().time().timeIndex();
 
-    // Rows in CSR order: the diagonal first, then the faces'
-    // coefficients (a - in the row of l - upper, in the row of u - lower)
+    // Global: the rows numbered rank by rank, with the couplings to the
+    // other ranks' cells; otherwise this rank's rows alone
+    const bool world = global();
+    labelList cRow, cColumn;
+    couplings_.clear();
+    HYPRE_BigInt first = 0;
+    if (world)
+    {
+        const processorCouplings c(sol);
+        first = c.rows().localStart();
+        cRow = c.row();
+        cColumn = c.column();
+        couplings_ = c.coeff();
+    }
+
+    // Rows in CSR order: the diagonal, the faces' coefficients (in the row
+    // of l the upper, in the row of u the lower), the couplings
     labelList rowStart(n_ + 1, 0);
     for (label i = 0; i < n_; ++i)
     {
@@ -239,6 +285,14 @@ void Foam::hypreAMGHierarchy::setup(const lduMatrix& m)
     {
         ++rowStart[l[facei] + 1];
         ++rowStart[u[facei] + 1];
+    }
+    // (the donor's side of a remote-donor pair is all zeros: left out)
+    forAll(cRow, k)
+    {
+        if (couplings_[k] != 0)
+        {
+            ++rowStart[cRow[k] + 1];
+        }
     }
     for (label i = 0; i < n_; ++i)
     {
@@ -250,30 +304,76 @@ void Foam::hypreAMGHierarchy::setup(const lduMatrix& m)
     labelList next(SubList<label>(rowStart, n_));
     for (label i = 0; i < n_; ++i)
     {
-        cols[next[i]] = i;
+        cols[next[i]] = first + i;
         values[next[i]++] = diag[i];
     }
     forAll(l, facei)
     {
         const label a = l[facei], b = u[facei];
-        cols[next[a]] = b;
+        cols[next[a]] = first + b;
         values[next[a]++] = upper[facei];
-        cols[next[b]] = a;
+        cols[next[b]] = first + a;
         values[next[b]++] = lower[facei];
     }
-    List<HYPRE_BigInt> rows(n_);
-    List<HYPRE_Int> nCols(n_);
-    for (label i = 0; i < n_; ++i)
+    forAll(cRow, k)
     {
-        rows[i] = i;
-        nCols[i] = rowStart[i + 1] - rowStart[i];
+        if (couplings_[k] != 0)
+        {
+            const label a = cRow[k];
+            cols[next[a]] = cColumn[k];
+            values[next[a]++] = couplings_[k];
+        }
     }
 
-    const HYPRE_BigInt last = n_ - 1;
-    check(HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, last, 0, last, &A_),
+    // Each row's entries in column order, one per column: a cell coupled to
+    // another rank's cell through a processor face and as its remote donor
+    // has two entries of one column, which hypre would not add up. The rows
+    // are compacted in place; entries in this rank's columns (hypre's diag
+    // part) and in others' (offd) counted for the allocation.
+    const HYPRE_BigInt last = first + n_ - 1;
+    List<HYPRE_BigInt> rows(n_);
+    List<HYPRE_Int> nCols(n_), nDiag(n_), nOffd(n_);
+    std::vector<std::pair<HYPRE_BigInt, HYPRE_Complex>> row;
+    label w = 0;
+    for (label i = 0; i < n_; ++i)
+    {
+        row.clear();
+        for (label k = rowStart[i]; k < rowStart[i + 1]; ++k)
+        {
+            row.emplace_back(cols[k], values[k]);
+        }
+        std::sort
+        (
+            row.begin(), row.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; }
+        );
+        const label start = w;
+        nDiag[i] = nOffd[i] = 0;
+        for (std::size_t k = 0; k < row.size(); ++k)
+        {
+            if (w > start && cols[w - 1] == row[k].first)
+            {
+                values[w - 1] += row[k].second;
+                continue;
+            }
+            cols[w] = row[k].first;
+            values[w] = row[k].second;
+            ++(cols[w] >= first && cols[w] <= last ? nDiag[i] : nOffd[i]);
+            ++w;
+        }
+        rows[i] = first + i;
+        nCols[i] = w - start;
+    }
+
+    const MPI_Comm comm = world ? MPI_COMM_WORLD : MPI_COMM_SELF;
+    check(HYPRE_IJMatrixCreate(comm, first, last, first, last, &A_),
         "IJMatrixCreate");
     check(HYPRE_IJMatrixSetObjectType(A_, HYPRE_PARCSR), "SetObjectType");
-    check(HYPRE_IJMatrixSetRowSizes(A_, nCols.cdata()), "SetRowSizes");
+    check
+    (
+        HYPRE_IJMatrixSetDiagOffdSizes(A_, nDiag.cdata(), nOffd.cdata()),
+        "SetDiagOffdSizes"
+    );
     check(HYPRE_IJMatrixInitialize(A_), "IJMatrixInitialize");
     check
     (
@@ -287,7 +387,7 @@ void Foam::hypreAMGHierarchy::setup(const lduMatrix& m)
 
     for (hypre_IJVector_struct** v : {&b_, &x_})
     {
-        check(HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, last, v), "IJVectorCreate");
+        check(HYPRE_IJVectorCreate(comm, first, last, v), "IJVectorCreate");
         check(HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR), "SetObjectType");
         check(HYPRE_IJVectorInitialize(*v), "IJVectorInitialize");
         check(HYPRE_IJVectorAssemble(*v), "IJVectorAssemble");
@@ -350,11 +450,12 @@ Foam::hypreAMGHierarchy::~hypreAMGHierarchy()
 
 Foam::hypreAMGHierarchy& Foam::hypreAMGHierarchy::New
 (
-    const word& fieldName,
-    const lduMatrix& m,
+    const lduMatrix::solver& sol,
     const controls& c
 )
 {
+    const lduMatrix& m = sol.matrix();
+    const word& fieldName = sol.fieldName();
     const objectRegistry& db = m.mesh().thisDb();
     const word name(typeName + ":" + fieldName);
 
@@ -369,13 +470,19 @@ Foam::hypreAMGHierarchy& Foam::hypreAMGHierarchy::New
         h->controls_ = c;
         h->clear();
     }
-    if (h->reusable(m))
+    bool reuse = h->reusable(sol);
+    if (h->global())
+    {
+        // One set-up for all ranks: rebuilt when any rank's matrix needs it
+        reduce(reuse, andOp<bool>());
+    }
+    if (reuse)
     {
         ++h->nReuses_;
     }
     else
     {
-        h->setup(m);
+        h->setup(sol);
     }
     return *h;
 }

@@ -17,11 +17,21 @@ Description
     upper cell's row. On an overset mesh the addressing is v1912's extended
     one while the solver runs (dynamicOversetFvMesh's donor-acceptor faces
     are ordinary faces of it), so the copy holds the acceptor rows with
-    their donor weights. Interfaces (processor patches, the remote donors
-    of a decomposed overset mesh) are not copied: on several ranks each
-    rank's hierarchy is of its own rows (MPI_COMM_SELF), a block-Jacobi
-    preconditioner of local AMG cycles; the Krylov solver around it applies
-    the whole operator.
+    their donor weights.
+
+    On several ranks (parallel):
+      - global: one hypre matrix over all ranks (MPI_COMM_WORLD), its rows
+        numbered rank by rank (globalIndex), with the couplings of the
+        solver's processor interfaces - the processor patches and v1912's
+        remote donors of a decomposed overset mesh - as off-rank columns
+        (processorCouplings): one parallel AMG, whose iterations stay
+        close to the serial ones. The set-up is collective: every rank
+        rebuilds when any rank's matrix needs it;
+      - blockJacobi: each rank's hierarchy is of its own rows
+        (MPI_COMM_SELF), the interfaces are left out; a block-Jacobi
+        preconditioner of local AMG cycles, without communication in the
+        AMG, whose iterations grow with the number of ranks.
+    Either way the Krylov solver around it applies the whole operator.
 
     Reuse (setupReuse):
       - matrix: the set-up is rebuilt unless addressing and coefficients are
@@ -53,6 +63,7 @@ Usage
     cycles            1;            // >= 1 V-cycles per preconditioning
     setupReuse        matrix;       // matrix, timeStep, never
     setupInterval     1;            // >= 1 time steps (timeStep only)
+    parallel          global;       // global, blockJacobi
     \endverbatim
 
 SourceFiles
@@ -92,6 +103,11 @@ public:
 
     static const Enum<reuse> reuseNames;
 
+    //- How the ranks of a decomposed run share the AMG
+    enum class parallelMode { global, blockJacobi };
+
+    static const Enum<parallelMode> parallelModeNames;
+
 
     //- BoomerAMG's controls, read from the preconditioner's dictionary
     struct controls
@@ -105,6 +121,7 @@ public:
         int cycles = 1;
         reuse setupReuse = reuse::matrix;
         int setupInterval = 1;
+        parallelMode parallel = parallelMode::global;
 
         controls() = default;
 
@@ -132,6 +149,10 @@ private:
         scalarField lower_;
         scalarField upper_;
 
+        //- Coefficients of the couplings to other ranks of the last set-up
+        //  (global only)
+        scalarField couplings_;
+
         //- Time index of the last set-up
         label setupTimeIndex_ = -1;
 
@@ -150,11 +171,15 @@ private:
         //- Destroy the hypre objects
         void clear();
 
-        //- Whether the set-up of the last matrix serves this one
-        bool reusable(const lduMatrix& m) const;
+        //- Whether the matrix is one over all ranks (global, in parallel)
+        bool global() const;
 
-        //- Copy the matrix to hypre and set BoomerAMG up
-        void setup(const lduMatrix& m);
+        //- Whether the set-up of the last matrix serves this one (on this
+        //  rank)
+        bool reusable(const lduMatrix::solver& sol) const;
+
+        //- Copy the solver's matrix to hypre and set BoomerAMG up
+        void setup(const lduMatrix::solver& sol);
 
 
 public:
@@ -181,13 +206,12 @@ public:
 
     // Member Functions
 
-        //- The hierarchy of the matrix's field: found in the mesh's
-        //  database (set up again if the matrix or the controls need it) or
-        //  made there
+        //- The hierarchy of the solver's field: found in the mesh's
+        //  database (set up again if the solver's matrix or the controls
+        //  need it) or made there. Collective in a parallel run.
         static hypreAMGHierarchy& New
         (
-            const word& fieldName,
-            const lduMatrix& m,
+            const lduMatrix::solver& sol,
             const controls& c
         );
 

@@ -34,12 +34,7 @@ Foam::hypreBoomerAMG::hypreBoomerAMG
     lduMatrix::preconditioner(sol),
     hierarchy_
     (
-        hypreAMGHierarchy::New
-        (
-            sol.fieldName(),
-            sol.matrix(),
-            hypreAMGHierarchy::controls(controls)
-        )
+        hypreAMGHierarchy::New(sol, hypreAMGHierarchy::controls(controls))
     )
 {
     if (debug)

@@ -21,8 +21,10 @@ Description
     unchanged (the correctors of one outer corrector) or, with setupReuse
     timeStep, for the whole time step.
 
-    Serial, or on several ranks as block-Jacobi: each rank's own rows
-    (hypreAMGHierarchy).
+    On several ranks one AMG over all of them (parallel global, the
+    default: the processor patches and the overset remote donors are
+    off-rank columns of one hypre matrix), or a block-Jacobi of each rank's
+    own rows (parallel blockJacobi); hypreAMGHierarchy.
 
 Usage
     system/controlDict: libs (swimLinearSolvers);
@@ -37,6 +39,7 @@ Usage
             // optional, defaults: hypreAMGHierarchy's controls
             strongThreshold 0.5;
             setupReuse      matrix;
+            parallel        global;
         }
         tolerance       1e-6;
         relTol          0.05;
