@@ -16,17 +16,6 @@
 . "$(dirname "$0")/lib/common.sh"
 start=$SECONDS
 
-# internalField of a field file, through foamDictionary, as numbers
-values() {
-    "$SWIMFOAM_PYTHON" - "$1" <<'PY'
-import sys
-from swimfoam import foam_dictionary
-text = foam_dictionary(sys.argv[1], "-precision", "17", "-entry", "internalField", "-value")
-body = text[text.index("(") + 1:text.rindex(")")]
-print(" ".join(body.replace("(", " ").replace(")", " ").split()))
-PY
-}
-
 freshCase "$SWIM_TOP/tutorials/selfPropelled/cownoseRay" rayAMGParallel
 ./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "ray mesh"; }
 setControl "libs (overset swimOverset swimLinearSolvers swimFunctionObjects)" \
@@ -37,7 +26,8 @@ setEntry system/fvSolution "solvers/(U|k|omega).*/tolerance" 1e-10
 simpleDecomposition 2 "(1 2 1)"
 
 # runRay NAME RANKS PARALLEL: a copy of the meshed case, p by PBiCGStab +
-# hypreBoomerAMG with "parallel PARALLEL", run on RANKS ranks; p.txt, U.txt
+# hypreBoomerAMG with "parallel PARALLEL", run on RANKS ranks (and
+# reconstructed)
 runRay() {
     local c="$WORK/rayAMG$1"
     rm -rf "$c"
@@ -53,8 +43,6 @@ runRay() {
         runDecomposed overPimpleDyMFoam
         run reconstructPar -latestTime
     fi
-    values 0.015/p > p.txt
-    values 0.015/U > U.txt
 }
 runRay Serial 1 global
 runRay Global 2 global
@@ -65,10 +53,12 @@ runRay BlockJacobi 2 blockJacobi
 import sys
 import numpy as np
 import swimfoam
+from swimfoam.fields import read_scalar_list, read_vector_list
 serial, glob, jacobi = sys.argv[1:4]
+read = {"p": read_scalar_list, "U": read_vector_list}
 for ref, c, tol in ((jacobi, glob, 1e-6), (serial, glob, 1e-5), (serial, jacobi, 1e-5)):
     for f in ("p", "U"):
-        a, b = np.loadtxt(f"{ref}/{f}.txt"), np.loadtxt(f"{c}/{f}.txt")
+        a, b = (read[f](f"{d}/0.015/{f}") for d in (ref, c))
         scale = np.ptp(a)
         d = abs(a - b).max()/scale
         print(f"{f}: {c.rsplit('/', 1)[-1]} against {ref.rsplit('/', 1)[-1]}: "
