@@ -24,9 +24,12 @@ Description
         numbered rank by rank (globalIndex), with the couplings of the
         solver's processor interfaces - the processor patches and v1912's
         remote donors of a decomposed overset mesh - as off-rank columns
-        (processorCouplings): one parallel AMG, whose iterations stay
-        close to the serial ones. The set-up is collective: every rank
-        rebuilds when any rank's matrix needs it;
+        (processorCouplings; two entries of one row and column, a
+        processor face and a remote donor to the same cell, are summed):
+        one parallel AMG, whose iterations stay close to the serial ones
+        (hypre's Gauss-Seidel smoothers are Jacobi across ranks). The
+        set-up is collective: every rank rebuilds when any rank's matrix
+        needs it;
       - blockJacobi: each rank's hierarchy is of its own rows
         (MPI_COMM_SELF), the interfaces are left out; a block-Jacobi
         preconditioner of local AMG cycles, without communication in the
@@ -36,7 +39,8 @@ Description
     Reuse (setupReuse):
       - matrix: the set-up is rebuilt unless addressing and coefficients are
         those of the last set-up, bit for bit (the p matrices of the PISO
-        and non-orthogonal correctors of one outer corrector are);
+        and non-orthogonal correctors of one outer corrector are; global:
+        the couplings' coefficients too, on every rank);
       - timeStep: rebuilt at the first solve of every setupInterval-th time
         step (default every step) or when the cell count changes; the
         solves in between use it with their own matrix (whose coefficients
