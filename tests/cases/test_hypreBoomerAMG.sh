@@ -53,25 +53,25 @@ assert its[0] <= its[1]/4
 PY
 pass "Laplace equation: exact solution, AMG iterations <= DIC's / 4"
 
-# A control out of range stops the run, naming the keyword and the range
+# rejected NAME "CONTROL VALUE" MESSAGE: laplacianFoam with hypreBoomerAMG's
+# control set so stops with MESSAGE (log.laplacianFoam.NAME)
+rejected() {
+    foamDictionary system/fvSolution -entry solvers/T/preconditioner \
+        -set "{ preconditioner hypreBoomerAMG; $2; }" > /dev/null
+    if laplacianFoam > "log.laplacianFoam.$1" 2>&1; then
+        fail "$2 accepted"
+    fi
+    grep -qF "$3" "log.laplacianFoam.$1" \
+        || { tail "log.laplacianFoam.$1"; fail "$2: no message '$3'"; }
+}
 laplace laplaceBad hypreBoomerAMG
-foamDictionary system/fvSolution -entry solvers/T/preconditioner \
-    -set "{ preconditioner hypreBoomerAMG; strongThreshold 1.5; }" > /dev/null
-if laplacianFoam > log.laplacianFoam.bad 2>&1; then
-    fail "strongThreshold 1.5 accepted"
-fi
-grep -q "strongThreshold 1.5 out of range; accepted: 0 < strongThreshold < 1" log.laplacianFoam.bad \
-    || { tail log.laplacianFoam.bad; fail "no message naming strongThreshold and its range"; }
+# A control out of range stops the run, naming the keyword and the range
+rejected threshold "strongThreshold 1.5" \
+    "strongThreshold 1.5 out of range; accepted: 0 < strongThreshold < 1"
 pass "strongThreshold out of range: stops with the keyword and its range"
-
-# An unknown parallel mode stops the run, naming the keyword and the modes
-foamDictionary system/fvSolution -entry solvers/T/preconditioner \
-    -set "{ preconditioner hypreBoomerAMG; parallel local; }" > /dev/null
-if laplacianFoam > log.laplacianFoam.badParallel 2>&1; then
-    fail "parallel local accepted"
-fi
-grep -q "parallel 'local' unknown; accepted: 2(blockJacobi global)" log.laplacianFoam.badParallel \
-    || { tail log.laplacianFoam.badParallel; fail "no message naming parallel and its modes"; }
+# An unknown parallel mode, naming the keyword and the modes
+rejected parallel "parallel local" \
+    "parallel 'local' unknown; accepted: 2(blockJacobi global)"
 pass "unknown parallel mode: stops with the keyword and the modes"
 
 # (b) The ray, overset
