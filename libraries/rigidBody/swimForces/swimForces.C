@@ -10,6 +10,25 @@
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::tmp<Foam::symmTensorField> Foam::swimForces::patchDevRhoReff
+(
+    const label patchi,
+    const volSymmTensorField::Boundary& devReff
+) const
+{
+    // forces::rho(): rhoInf, or the named density field
+    if (rhoName_ == "rhoInf")
+    {
+        return rhoRef_*devReff[patchi];
+    }
+    return
+        lookupObject<volScalarField>(rhoName_).boundaryField()[patchi]
+       *devReff[patchi];
+}
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * * //
+
 Foam::dictionary Foam::swimForces::forcesDict
 (
     const checkedDict& coeffs,
@@ -96,6 +115,46 @@ void Foam::swimForces::update()
 }
 
 
+void Foam::swimForces::calcForcesMoment()
+{
+    initialise();
+    resetFields();
+
+    const volScalarField& p = lookupObject<volScalarField>(pName_);
+    const surfaceVectorField::Boundary& Sf = mesh_.Sf().boundaryField();
+    const volSymmTensorField::Boundary& devReff =
+        viscousStress::New(mesh_).devReff(UName_).boundaryField();
+
+    // A kinematic (incompressible) p and its reference are scaled by rhoInf
+    const scalar pRef = pRef_/rho(p);
+
+    // One bin: force_[0], force_[1] (and moment_) are the pressure and
+    // viscous parts; Sf points into the body
+    for (const label patchi : patchSet_)
+    {
+        const vectorField arm
+        (
+            mesh_.C().boundaryField()[patchi] - coordSys_.origin()
+        );
+        const vectorField fp
+        (
+            rho(p)*Sf[patchi]*(p.boundaryField()[patchi] - pRef)
+        );
+        const vectorField fv(Sf[patchi] & patchDevRhoReff(patchi, devReff));
+
+        force_[0][0] += sum(fp);
+        force_[1][0] += sum(fv);
+        moment_[0][0] += sum(arm ^ fp);
+        moment_[1][0] += sum(arm ^ fv);
+    }
+
+    Pstream::listCombineGather(force_, plusEqOp<vectorField>());
+    Pstream::listCombineGather(moment_, plusEqOp<vectorField>());
+    Pstream::listCombineScatter(force_);
+    Pstream::listCombineScatter(moment_);
+}
+
+
 Foam::vector Foam::swimForces::pressureForce() const
 {
     return sum(force_[0]);
@@ -133,8 +192,8 @@ void Foam::swimForces::faceForces
 
     // Sf points out of the fluid into the body: p Sf and Sf & devRhoReff
     // (minus the viscous stress) are the forces on the body
-    const tmp<volSymmTensorField> tdevRhoReff(devRhoReff());
-    const volSymmTensorField::Boundary& stress = tdevRhoReff().boundaryField();
+    const volSymmTensorField::Boundary& devReff =
+        viscousStress::New(mesh_).devReff(UName_).boundaryField();
 
     pressure.resize(patchIDs.size());
     viscous.resize(patchIDs.size());
@@ -142,7 +201,7 @@ void Foam::swimForces::faceForces
     {
         const label patchi = patchIDs[i];
         pressure[i] = rhoP*(p.boundaryField()[patchi] - pRef)*Sf[patchi];
-        viscous[i] = Sf[patchi] & stress[patchi];
+        viscous[i] = Sf[patchi] & patchDevRhoReff(patchi, devReff);
     }
 }
 

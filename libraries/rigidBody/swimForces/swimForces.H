@@ -13,6 +13,12 @@ Description
     incompressible kinematic pressure is scaled by rhoInf). The result is
     summed over all processors.
 
+    The viscous stress is the mesh's shared viscousStress: evaluated once
+    per state of the flow for all swimmers and consumers, so that the
+    swimmers of a school and their metrics do not each evaluate it over
+    the whole mesh. The integration is the forces object's (same patches,
+    order and arithmetic, so the same numbers).
+
     faceForces() gives the same two parts face by face (traction times face
     area, on this processor's faces), for integrals weighted by a surface
     velocity such as the swimmer's input power.
@@ -37,6 +43,7 @@ SourceFiles
 
 #include "checkedDict.H"
 #include "forces.H"
+#include "viscousStress.H"
 #include "fvMesh.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -48,6 +55,17 @@ class swimForces
 :
     public functionObjects::forces
 {
+    // Private Member Functions
+
+        //- The viscous stress times the density on a patch: devRhoReff's
+        //  patch values, from the shared kinematic stress
+        tmp<symmTensorField> patchDevRhoReff
+        (
+            const label patchi,
+            const volSymmTensorField::Boundary& devReff
+        ) const;
+
+
 public:
 
     // Static Member Functions
@@ -95,6 +113,10 @@ public:
 
         //- Integrate the forces of the current fields
         void update();
+
+        //- The same (forces' interface): pressure and viscous force and
+        //  moment, the viscous stress the shared one
+        virtual void calcForcesMoment();
 
         //- Pressure part [N]
         vector pressureForce() const;
