@@ -1,13 +1,16 @@
-# swimFoam benchmarks and case tests: the one-swimmer reference of the pair
-# tutorial (schools/carangiformPair2D), sourced by bench/schoolPair and
+# swimFoam benchmarks and case tests: the one-swimmer reference of the
+# school tutorials (schools/carangiformPair2D, schools/diamond2D), sourced
+# by bench/schoolPair, studies/schoolPair2D/sweep and
 # tests/cases/test_schoolFarSwimmer.sh.
 #
-#   leaderAloneCase LAYOUT   in the current directory, a copy of the pair
+#   leaderAloneCase LAYOUT   in the current directory, a copy of a school
 #                            tutorial: the mesh of system/layout.LAYOUT's
 #                            background with the leader's C-grid only (the
 #                            commands of the tutorial's Allrun for one
-#                            swimmer), the follower's entries removed from
-#                            the dictionaries
+#                            swimmer), the other swimmers' entries (their
+#                            swimmerMotion entries and swimPerf<Swimmer>
+#                            function objects) removed from the
+#                            dictionaries
 #
 # Needs swimFoam's environment (etc/bashrc).
 
@@ -27,8 +30,13 @@ leaderAloneCase() {
         "( zoneToCell { zone leaderBlock; fieldValues ( volScalarFieldValue zoneID 1 ); } )" \
         > /dev/null || return 1
     _schoolRun setFields || return 1
-    foamDictionary constant/dynamicMeshDict \
-        -entry swimmerMotionCoeffs/swimmers/follower -remove > /dev/null || return 1
-    foamDictionary system/controlDict -entry functions/swimPerfFollower -remove \
-        > /dev/null || return 1
+    local other
+    for other in $(foamDictionary constant/dynamicMeshDict \
+                       -entry swimmerMotionCoeffs/swimmers -keywords); do
+        [ "$other" = leader ] && continue
+        foamDictionary constant/dynamicMeshDict \
+            -entry "swimmerMotionCoeffs/swimmers/$other" -remove > /dev/null || return 1
+        foamDictionary system/controlDict -entry "functions/swimPerf${other^}" -remove \
+            > /dev/null || return 1
+    done
 }
