@@ -26,29 +26,16 @@ setEntry system/controlDict functions/finLoadsFollower \
        patches (follower); rhoInf 1; chordwise { bins 2; } spanwise { bins 1; } }"
 run overPimpleDyMFoam
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "(a) the mirrored pair's forces are not mirror images"
-import numpy as np, swimfoam
-f = {s: swimfoam.read_table(f"postProcessing/forces_{s}/0/force.dat")
-     for s in ("leader", "follower")}
-b = {s: swimfoam.read_table(f"postProcessing/swimmerMotion/{s}/0/body.dat")
-     for s in ("leader", "follower")}
-fl, ff = f["leader"], f["follower"]
-assert fl.rows() == ff.rows() > 5, (fl.rows(), ff.rows())
-scale = np.abs(fl.array("total_x", "total_y")).max()
-dx = np.abs(fl["total_x"] - ff["total_x"]).max()/scale
-dy = np.abs(fl["total_y"] + ff["total_y"]).max()/scale
-lateral = np.abs(fl["total_y"]).max()/scale
-u = np.abs(b["leader"]["speed"]).max()
-du = np.abs(b["leader"]["speed"] - b["follower"]["speed"]).max()/u
-print(f"{fl.rows()} steps; force scale {scale:.3e} N, lateral/scale {lateral:.2f}; "
-      f"relative differences: axial {dx:.1e}, lateral (mirrored) {dy:.1e}, speed {du:.1e}")
+from mirrorPair import mirror_differences
+d = mirror_differences("leader", "follower")
 # the lateral force is not zero (it would be mirror-symmetric trivially)
-assert lateral > 0.1
+assert d["lateralShare"] > 0.1
 # The two halves of the mesh are mirror images point for point, but their
 # cells are numbered differently, so the linear solvers' iterates differ
 # in round-off and stop at different points within their tolerance
 # (1e-12 absolute here): measured axial 1.1e-12, lateral 5.1e-11, speed
 # 1.5e-11 of the largest force and speed
-assert dx < 1e-9 and dy < 1e-9 and du < 1e-9
+assert d["axial"] < 1e-9 and d["lateral"] < 1e-9 and d["speed"] < 1e-9
 PY
 pass "(a) side by side, mirrored: lateral forces mirror images, axial forces and speeds equal"
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "(a) finRegionLoads does not report the follower's loads"

@@ -17,7 +17,7 @@ dt=0.005
 swimmers="leader lower upper trailer"
 
 freshCase "$tutorial" diamond2D
-./Allrun -phase 0 -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
+./Allrun -phase 90 -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
 setControl "adjustTimeStep no" "deltaT $dt" "endTime $(python3 -c "print($steps*$dt)")" \
            "writeControl timeStep" "writeInterval $steps" "writePrecision 17"
 for s in $swimmers; do
@@ -43,30 +43,19 @@ for s in names:
     # swimmingPerformance has a row at t = 0 too
     assert b.rows() == p.rows() - 1 == steps and np.isfinite(b["F"]).all(), (s, b.rows(), p.rows())
     lag = motion.sub(s + "/kinematics").scalar("phaseLag") if s != "leader" else 0.0
-    assert lag == 0.0, (s, lag)
+    assert lag == (0.0 if s == "leader" else 90.0), (s, lag)
 print(f"{len(names)} swimmers, {steps} steps each; speeds at the end "
       + ", ".join(f"{s} {swimfoam.body_history('.', s)['speed'][-1]:.3e}" for s in names) + " m/s")
 PY
 pass "four swimmers, each with its body history and metrics; the followers 90 degrees behind"
 
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "the side swimmers are not mirror images"
-import numpy as np, swimfoam
-f = {s: swimfoam.read_table(f"postProcessing/forces_{s}/0/force.dat") for s in ("lower", "upper")}
-b = {s: swimfoam.body_history(".", s) for s in ("lower", "upper")}
-lo, up = f["lower"], f["upper"]
-assert lo.rows() == up.rows() > 5, (lo.rows(), up.rows())
-scale = np.abs(lo.array("total_x", "total_y")).max()
-dx = np.abs(lo["total_x"] - up["total_x"]).max()/scale
-dy = np.abs(lo["total_y"] + up["total_y"]).max()/scale
-lateral = np.abs(lo["total_y"]).max()/scale
-u = np.abs(b["lower"]["speed"]).max()
-du = np.abs(b["lower"]["speed"] - b["upper"]["speed"]).max()/u
-print(f"{lo.rows()} steps; force scale {scale:.3e} N, lateral/scale {lateral:.2f}; "
-      f"relative differences: axial {dx:.1e}, lateral (mirrored) {dy:.1e}, speed {du:.1e}")
+from mirrorPair import mirror_differences
+d = mirror_differences("lower", "upper")
 # not trivially symmetric: the lateral force is not zero
-assert lateral > 0.1
+assert d["lateralShare"] > 0.1
 # as for the mirrored pair (test_carangiformPair2D): the halves' cells are
 # numbered differently, the solvers stop at different iterates within 1e-12
-assert dx < 1e-9 and dy < 1e-9 and du < 1e-9
+assert d["axial"] < 1e-9 and d["lateral"] < 1e-9 and d["speed"] < 1e-9
 PY
 pass "leader and trailer rigid: the side swimmers are mirror images"
