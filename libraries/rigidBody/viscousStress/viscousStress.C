@@ -127,7 +127,14 @@ const Foam::volSymmTensorField&
 Foam::viscousStress::devReff(const word& UName) const
 {
     const label event = latestFieldEvent();
-    if (!cache_ || !stress_ || UName != UName_ || event != event_)
+    // The evaluation exchanges processor-boundary values: every processor
+    // evaluates when any has to
+    const bool stale = returnReduce
+    (
+        !cache_ || !stress_ || UName != UName_ || event != event_,
+        orOp<bool>()
+    );
+    if (stale)
     {
         // Not registered: a stored field would count as one of the flow's
         // and clash with the temporaries of the same name

@@ -26,9 +26,11 @@ Description
     number (regIOobject::eventNo()); the key is the largest event number of
     the mesh's volume fields, so a new velocity, eddy viscosity, Reynolds
     stress or viscosity, within a time step as between coupling iterations,
-    makes the next call evaluate the stress again. The body's forces at the
-    start of a step, the metrics at the end of the one before and the
-    history row at a write time see the same fields: one evaluation.
+    makes the next call evaluate the stress again (on every processor when
+    any has to: the evaluation exchanges processor-boundary values). The
+    body's forces at the start of a step, the metrics at the end of the one
+    before and the history row at a write time see the same fields: one
+    evaluation.
 
     The optimisation switch viscousStressCache (OptimisationSwitches of the
     case's system/controlDict, else of OpenFOAM's etc/controlDict; default
