@@ -9,7 +9,9 @@
 #    whole school is mirror-symmetric about y = 0: the lower and the upper
 #    swimmer (mirror images, in phase) have axial forces and speeds equal
 #    and lateral forces opposite, to the linear solvers' tolerance (OpenFOAM's
-#    forces on their patches).
+#    forces on their patches);
+#  - swimWakePlot --swimmer NAME: the picture's window follows the named
+#    swimmer of the school; an unknown name stops with an error naming it.
 . "$(dirname "$0")/lib/common.sh"
 tutorial="$SWIM_TOP/tutorials/schools/diamond2D"
 steps=10
@@ -59,3 +61,28 @@ assert d["lateralShare"] > 0.1
 assert d["axial"] < 1e-9 and d["lateral"] < 1e-9 and d["speed"] < 1e-9
 PY
 pass "leader and trailer rigid: the side swimmers are mirror images"
+
+# swimWakePlot --swimmer: the window follows the named swimmer of the school
+for s in leader lower; do
+    swimWakePlot --time "$(python3 -c "print($steps*$dt)")" --swimmer $s \
+        --data "wake.$s.dat" --output "wake.$s.png" > "log.swimWakePlot.$s" 2>&1 \
+        || { tail "log.swimWakePlot.$s"; fail "swimWakePlot --swimmer $s"; }
+done
+if swimWakePlot --swimmer nobody --output wake.nobody.png > log.swimWakePlot.nobody 2>&1; then
+    fail "swimWakePlot --swimmer nobody: accepted"
+fi
+grep -q "swimWakePlot: --swimmer nobody: no body history" log.swimWakePlot.nobody \
+    || fail "swimWakePlot --swimmer nobody: no named error"
+"$SWIMFOAM_PYTHON" - <<'PY' || fail "swimWakePlot --swimmer: the window does not follow the swimmer"
+import numpy as np, swimfoam
+a, b = (swimfoam.read_table(f"wake.{s}.dat") for s in ("leader", "lower"))
+x = {s: swimfoam.body_history(".", s)["position"][-1] for s in ("leader", "lower")}
+# positions along the swimming direction -x: the picture's u = x + position
+expected = x["lower"] - x["leader"]
+shift = b["u"] - a["u"]
+print(f"window of lower against leader's: shifted by {shift.mean():.6g} m "
+      f"(the swimmers' positions differ by {expected:.6g} m)")
+assert a.rows() == b.rows() > 1000 and abs(expected) > 1e-3
+assert np.abs(shift - expected).max() < 1e-9
+PY
+pass "swimWakePlot --swimmer: the window follows the named swimmer; an unknown one is named"
