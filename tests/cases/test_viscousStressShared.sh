@@ -9,9 +9,10 @@
 #      0) to 1e-13 of each column's largest value, and each swimmer's
 #      forces equal OpenFOAM's forces function object's on its patch (an
 #      independent integration of the stock stress);
-#  (b) shared, the stress is evaluated at most once per mesh update and
-#      once more per step (the final fields), against once per swimmer and
-#      consumer without sharing (OpenFOAM's profiling, calls of
+#  (b) shared, the stress is evaluated once per mesh update (a new
+#      velocity each) and at most once more per step (the final fields),
+#      against once per swimmer and consumer without sharing, at least
+#      twice as often (OpenFOAM's profiling, calls of
 #      viscousStress::evaluate).
 . "$(dirname "$0")/lib/common.sh"
 . "$(dirname "$0")/lib/pairCase.sh"
@@ -83,7 +84,9 @@ shared, each = (calls(c, "viscousStress::evaluate") for c in sys.argv[1:3])
 updates = calls(sys.argv[1], "overSwimFoam::mesh.update")
 print(f"{steps} steps, {updates} mesh updates: the stress evaluated {shared} times shared, "
       f"{each} times by each consumer")
-assert shared <= updates + steps, (shared, updates)
+# each coupling iteration's mesh update sees a new velocity: one evaluation
+# each, the final fields' shared with the next step's first update
+assert updates <= shared <= updates + steps, (shared, updates)
 assert each >= 2*shared, (shared, each)
 PY
 pass "(b) the stress evaluated at most once per mesh update and step"
