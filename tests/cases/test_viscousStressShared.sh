@@ -89,4 +89,4 @@ print(f"{steps} steps, {updates} mesh updates: the stress evaluated {shared} tim
 assert updates <= shared <= updates + steps, (shared, updates)
 assert each >= 2*shared, (shared, each)
 PY
-pass "(b) the stress evaluated at most once per mesh update and step"
+pass "(b) the stress evaluated once per mesh update, at most once more per step"
