@@ -33,6 +33,7 @@ setControl "adjustTimeStep no" "deltaT $dt" "endTime $("$SWIMFOAM_PYTHON" -c "pr
 setEntry constant/dynamicMeshDict swimmerMotionCoeffs/kinematics/ramp/duration 0.05
 # swimFoam's stencil writes its donors at the write times (checked below)
 foamDictionary system/fvSchemes -entry oversetInterpolation/writeStencil -add true > /dev/null
+foamDictionary system/fvSchemes -entry oversetInterpolation/log -add true > /dev/null
 rm -rf "$WORK/cownoseRayParallel"
 cp -r . "$WORK/cownoseRayParallel"
 run "$solver"
@@ -101,12 +102,20 @@ PY
 pass "body state finite; ray surface = closed-form fin deformation + surge displacement"
 
 # The overset cell types on the ray's default block (which floods v1912's
-# inverse-distance stencils): the holes are exactly the background cells
-# whose centres lie inside the moved ray surface (an independent ray-parity
-# test against rayEnd.obj), and every acceptor has donors
+# inverse-distance stencils): the holes are the background cells whose
+# centres lie inside the moved ray surface (an independent ray-parity test
+# against rayEnd.obj) and those its surface passes through (a sample of its
+# faces in the cell's box), but the few of these that stay acceptors: the
+# fins reach to about a background cell from the block's edge, where the
+# acceptors round such a hole would take their values from the block's own
+# fringe, and the two fringes from each other (the first step diverged).
+# Every acceptor has donors, and the acceptors' values do not feed back on
+# themselves through other acceptors: the spectral radius of the weights
+# from acceptors to acceptors (absolute values) is well below 1 (1.1 with
+# all those cells holes: the linear solvers diverge)
 run postProcess -func writeCellCentres -time "$end"
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "overset cell types wrong on the ray's block"
-import sys, numpy as np, foamio, stencilio
+import sys, numpy as np, foamio, stencilio, swimfoam
 end = sys.argv[1]
 types = stencilio.read_scalar_field(f"{end}/cellTypes")
 zone = stencilio.read_scalar_field(f"{end}/zoneID").astype(int)
@@ -138,16 +147,45 @@ inside = np.zeros(len(C), bool)
 for i in cand:
     inside[i] = sum(crossings(C[i], d) % 2 for d in dirs) >= 2
 holes = types == 2
-print(f"background cells in the ray's box {cand.size}, inside the ray {inside.sum()}, "
-      f"holes {holes.sum()} (in the block {(holes & (zone != 0)).sum()}), differing {(holes != inside).sum()}")
-assert np.array_equal(holes, inside)
+X = foamio.read_vector_list(f"{end}/polyMesh/points")
+faces = stencilio.read_faces("constant/polyMesh/faces")
+owner = stencilio.read_label_list("constant/polyMesh/owner")
+neighbour = stencilio.read_label_list("constant/polyMesh/neighbour")
+start, n = stencilio.patch_range("constant/polyMesh/boundary", "ray")
+near = np.zeros(len(C), bool)
+near[cand] = True
+near |= (zone == 0) & np.all((C >= lo - 0.1) & (C <= hi + 0.1), axis=1)
+crossed = stencilio.surface_sample_cells(X, faces, owner, neighbour, range(start, start + n), near) & ~inside
+kept = crossed & ~holes
+print(f"background cells in the ray's box {cand.size}, inside the ray {inside.sum()}, crossed by its "
+      f"surface {crossed.sum()}, of which acceptors {kept.sum()}; holes {holes.sum()} (in the block "
+      f"{(holes & (zone != 0)).sum()}), neither inside nor crossed {(holes & ~inside & ~crossed).sum()}")
+assert not np.any(inside & ~holes) and not np.any(holes & ~inside & ~crossed)
+assert np.all(types[kept] == 1) and kept.sum() <= 0.2*crossed.sum()
+# (earlier in the run some of them stayed acceptors)
+keptPerStep = swimfoam.read_series(".", "swimOverset", "stencil.dat")["surfaceAcceptors"].astype(int)
+print(f"surface cells kept as acceptors per step: {keptPerStep.tolist()}")
+assert keptPerStep.max() > 0
 acc = np.flatnonzero(types == 1)
 st = stencilio.read_stencils(".", end)
 assert set(st) == set(acc.tolist()), (len(st), acc.size)
 assert all(len(d) > 0 for d in st.values())
-print(f"acceptors {acc.size}, each with donors ({min(len(d) for d in st.values())}-{max(len(d) for d in st.values())})")
+index = {a: i for i, a in enumerate(st)}
+M = np.zeros((len(st), len(st)))
+for a, s in st.items():
+    for c, w in s:
+        if c in index:
+            M[index[a], index[c]] += abs(w)
+x = np.ones(len(st))
+for _ in range(200):
+    y = M @ x
+    gain = np.linalg.norm(y)/np.linalg.norm(x)
+    x = y/max(np.linalg.norm(y), 1e-300)
+print(f"acceptors {acc.size}, each with donors ({min(len(d) for d in st.values())}-{max(len(d) for d in st.values())}), "
+      f"{int((M.sum(axis=1) > 0).sum())} with acceptor donors; gain of the acceptor-to-acceptor weights {gain:.3g}")
+assert gain < 0.5
 PY
-pass "ray's default block: holes exactly inside the ray, every acceptor with donors"
+pass "ray's default block: holes inside the ray or on its surface, no acceptor loops"
 
 cd "$WORK/cownoseRayParallel"
 runDecomposed "$solver"

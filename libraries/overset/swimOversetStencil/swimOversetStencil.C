@@ -72,6 +72,21 @@ namespace
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
+bool Foam::swimOversetStencil::readSurfaceCells(const checkedDict& dict)
+{
+    const word mode = dict.getOrDefault<word>("surfaceCells", "hole");
+    if (mode != "acceptor" && mode != "hole")
+    {
+        FatalIOErrorInFunction(dict)
+            << "surfaceCells " << mode << " is not one of hole (the cells a"
+            << " body's surface passes through are holes, but where their"
+            << " acceptor layer would find no solved donor) or acceptor"
+            << " (they are acceptors)." << exit(FatalIOError);
+    }
+    return mode == "hole";
+}
+
+
 void Foam::swimOversetStencil::readZones()
 {
     const labelList& zoneID = this->zoneID();
@@ -426,13 +441,23 @@ void Foam::swimOversetStencil::cutHoles
     // inside it, and as it moves the cells round it would change between
     // hole, acceptor and fluid cell every few steps; they are holes
     // (surfaceCells hole) or acceptors
+    // (surfaceCells hole), but those whose acceptor layer would find no
+    // solved donor (keepSurfaceAcceptors), or acceptors
+    surfaceHoleCells_.reset();
+    surfaceHoleCells_.resize(mesh_.nCells());
     for (const label celli : surfaceCells(samples, mesh_.points(), {}))
     {
-        if (surfaceHoles_)
+        if (cellTypes_[celli] == HOLE)
+        {
+            // Inside the body, or listed before (a cell holds many samples)
+            continue;
+        }
+        if (surfaceHoles_ && !surfaceAcceptors_.test(celli))
         {
             cellTypes_[celli] = HOLE;
+            surfaceHoleCells_.set(celli);
         }
-        else if (cellTypes_[celli] != HOLE)
+        else
         {
             cellTypes_[celli] = INTERPOLATED;
         }
@@ -1152,6 +1177,81 @@ Foam::List<Foam::donorCandidate> Foam::swimOversetStencil::bestDonors
 }
 
 
+bool Foam::swimOversetStencil::keepSurfaceAcceptors
+(
+    const labelList& acceptors,
+    const List<donorCandidate>& best
+)
+{
+    // A hole's acceptor layer must take its values from cells that solve:
+    // where a thin part of a body (a fin tip) reaches to about a cell from
+    // its block's outer fringe, the layer round the cells its surface
+    // passes through lies over the block's own acceptors, and the two
+    // fringes interpolate from each other (on the cownose ray's default
+    // block a loop with gain 1.1: the linear solvers diverge in the first
+    // step). The surface holes within nLayers face neighbours of such an
+    // acceptor stay acceptors, as with surfaceCells acceptor
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
+    const label nInternal = mesh_.nInternalFaces();
+
+    labelList front(mesh_.nCells(), 0);
+    forAll(best, k)
+    {
+        if (!best[k].valid() || best[k].fringe)
+        {
+            front[acceptors[k]] = 1;
+        }
+    }
+    label nKept = 0;
+    for (label l = 0; l < nLayers_; ++l)
+    {
+        labelList nbrFront;
+        syncTools::swapBoundaryCellList(mesh_, front, nbrFront);
+        labelList next(mesh_.nCells(), 0);
+        auto reach = [&](const label celli)
+        {
+            if (surfaceHoleCells_.test(celli) && cellTypes_[celli] == HOLE)
+            {
+                if (surfaceAcceptors_.set(celli))
+                {
+                    ++nKept;
+                }
+            }
+            else if (cellTypes_[celli] == INTERPOLATED)
+            {
+                next[celli] = 1;
+            }
+        };
+        for (label facei = 0; facei < nInternal; ++facei)
+        {
+            if (front[own[facei]])
+            {
+                reach(nei[facei]);
+            }
+            if (front[nei[facei]])
+            {
+                reach(own[facei]);
+            }
+        }
+        for (label facei = nInternal; facei < mesh_.nFaces(); ++facei)
+        {
+            const label patchi = mesh_.boundaryMesh().whichPatch(facei);
+            if
+            (
+                mesh_.boundaryMesh()[patchi].coupled()
+             && nbrFront[facei - nInternal]
+            )
+            {
+                reach(own[facei]);
+            }
+        }
+        front.transfer(next);
+    }
+    return returnReduce(nKept, sumOp<label>()) > 0;
+}
+
+
 Foam::label Foam::swimOversetStencil::handleOrphans
 (
     const labelList& acceptors,
@@ -1374,7 +1474,8 @@ void Foam::swimOversetStencil::writeLog(const updateStats& stats) const
         returnReduce(interpolationCells_.size(), sumOp<label>()),
         stats.nOrphans,
         returnReduce(stats.nTracked, sumOp<label>()),
-        returnReduce(stats.nFallback, sumOp<label>())
+        returnReduce(stats.nFallback, sumOp<label>()),
+        stats.nSurfaceAcceptors
     });
     const scalarList times
     ({
@@ -1389,7 +1490,8 @@ void Foam::swimOversetStencil::writeLog(const updateStats& stats) const
         << " acceptors " << counts[1]
         << " orphans " << counts[2]
         << " tracked " << counts[3]
-        << " fallback weights " << counts[4] << nl
+        << " fallback weights " << counts[4]
+        << " surface acceptors " << counts[5] << nl
         << "swimOverset: time [s] holes " << times[0]
         << " layers " << times[1]
         << " search " << times[2]
@@ -1417,7 +1519,7 @@ void Foam::swimOversetStencil::writeLog(const updateStats& stats) const
                 const char* column :
                 {
                     "holes", "acceptors", "orphans", "tracked", "fallback",
-                    "tHoles [s]", "tLayers [s]", "tSearch [s]",
+                    "surfaceAcceptors", "tHoles [s]", "tLayers [s]", "tSearch [s]",
                     "tExchange [s]", "tWeights [s]"
                 }
             )
@@ -1453,6 +1555,8 @@ void Foam::swimOversetStencil::calculate()
     // 1. Holes (each zone's octree checked against its points once per
     // update)
     treeChecked_ = false;
+    surfaceAcceptors_.reset();
+    surfaceAcceptors_.resize(mesh_.nCells());
     addProfiling(holes, "swimOverset::holes");
     {
         List<pointField> samples;
@@ -1460,26 +1564,48 @@ void Foam::swimOversetStencil::calculate()
             bodySurfaces(mesh_.points(), samples);
         cutHoles(surfaces, samples);
     }
+    const labelList cutTypes(cellTypes_);
     stats.holes = stats.lap();
     endProfiling(holes);
 
-    // 2. Acceptor layers
-    addProfiling(layers, "swimOverset::layers");
-    const labelList acceptors(markAcceptors());
-    stats.layers = stats.lap();
-    endProfiling(layers);
+    // 2.-3. Acceptor layers and donors; again, with surface holes turned
+    // acceptors, while some hole's layer finds no solved donor
+    labelList acceptors;
+    List<donorCandidate> best;
+    autoPtr<neighbourCells> nbrPtr;
+    while (true)
+    {
+        addProfiling(layers, "swimOverset::layers");
+        acceptors = markAcceptors();
+        stats.layers += stats.lap();
+        endProfiling(layers);
 
-    // 3. Every processor searches every acceptor (few) in its zones
-    addProfiling(donors, "swimOverset::donors");
-    const acceptorLists all(gatherAcceptors(acceptors, gi));
-    stats.exchange += stats.lap();
+        // Every processor searches every acceptor (few) in its zones
+        addProfiling(donors, "swimOverset::donors");
+        const acceptorLists all(gatherAcceptors(acceptors, gi));
+        stats.exchange += stats.lap();
 
-    const neighbourCells nbr(swapNeighbours(gi));
-    PstreamBuffers candBufs(Pstream::commsTypes::nonBlocking);
-    stats.nTracked = searchDonors(all, nbr, candBufs);
-    stats.search = stats.lap();
+        nbrPtr.reset(new neighbourCells(swapNeighbours(gi)));
+        PstreamBuffers candBufs(Pstream::commsTypes::nonBlocking);
+        stats.nTracked = searchDonors(all, *nbrPtr, candBufs);
+        stats.search += stats.lap();
 
-    const List<donorCandidate> best(bestDonors(candBufs, acceptors.size()));
+        best = bestDonors(candBufs, acceptors.size());
+        endProfiling(donors);
+        if (!surfaceHoles_ || !keepSurfaceAcceptors(acceptors, best))
+        {
+            break;
+        }
+        cellTypes_ = cutTypes;
+        for (const label celli : surfaceAcceptors_)
+        {
+            cellTypes_[celli] = INTERPOLATED;
+        }
+    }
+    stats.nSurfaceAcceptors =
+        returnReduce(label(surfaceAcceptors_.count()), sumOp<label>());
+    const neighbourCells& nbr = *nbrPtr;
+    addProfiling(donors, "swimOverset::stencils");
 
     // 4. Orphans
     stats.nOrphans = handleOrphans(acceptors, best);
@@ -1560,10 +1686,7 @@ Foam::swimOversetStencil::swimOversetStencil
         dict.getOrDefault<wordRes>("holeCuttingPatches", wordRes())
     ),
     refreshUncovered_(dict.getOrDefault<bool>("refreshUncovered", true)),
-    surfaceHoles_
-    (
-        dict.getOrDefault<word>("surfaceCells", "acceptor") == "hole"
-    ),
+    surfaceHoles_(readSurfaceCells(dict)),
     stopOnOrphans_(dict.getOrDefault<bool>("stopOnOrphans", true)),
     tracking_(dict.getOrDefault<bool>("tracking", true)),
     checkTracking_(dict.getOrDefault<bool>("checkTracking", false)),
@@ -1581,17 +1704,6 @@ Foam::swimOversetStencil::swimOversetStencil
     cellInterpolationWeight_(mesh.nCells(), Zero)
 {
     nonInterpolatedFields_.insert("cellTypes");
-
-    const word surfaceCellsMode =
-        dict.getOrDefault<word>("surfaceCells", "acceptor");
-    if (surfaceCellsMode != "acceptor" && surfaceCellsMode != "hole")
-    {
-        FatalIOErrorInFunction(dict)
-            << "surfaceCells " << surfaceCellsMode << " is not one of"
-            << " acceptor (the cells a body's surface passes through are"
-            << " acceptors) or hole (they are holes)."
-            << exit(FatalIOError);
-    }
 
     if (nLayers_ < 1 || nLayers_ > 4)
     {

@@ -18,8 +18,12 @@ Description
       closedSurfaceInside) is a hole. Only the cells whose bounding boxes
       meet the body's (a box query in each zone's octree) are tested. The
       other cells that contain a sample of the body's surface (its faces'
-      points, edge midpoints and centres) are holes too with surfaceCells
-      hole, acceptors by default. Nothing else becomes a hole: there is no
+      points, edge midpoints and centres) are holes too (surfaceCells hole,
+      the default; acceptors with surfaceCells acceptor), but those within
+      nLayers cells of an acceptor that finds no solved donor (where a thin
+      part of a body reaches to its block's fringe, the two fringes would
+      interpolate from each other): they stay acceptors, and the layers and
+      donors are found again. Nothing else becomes a hole: there is no
       front walk, so a block that ends close to its body cannot flood the
       background.
     - Acceptors: nLayers layers of face neighbours around the holes and
@@ -71,12 +75,14 @@ Usage
                                 // hole's values: it is interpolated for
                                 // this update and is in no donor stencil
                                 // (doc/overset.md)
-        surfaceCells    acceptor; // the cells a body's surface passes
+        surfaceCells    hole;   // the cells a body's surface passes
                                 // through (a sample of its faces'
                                 // points, edge midpoints or centres in
-                                // them): acceptors, or holes (hole: the
-                                // least force noise where the block
-                                // reaches well beyond the body)
+                                // them): holes, but those whose acceptor
+                                // layer would find no solved donor (a fin
+                                // tip near the block's fringe), which
+                                // stay acceptors; or acceptor: all
+                                // acceptors (more force noise)
         stopOnOrphans   true;   // stop when an acceptor has no donor
         tracking        true;   // start from last update's donors
         checkTracking   false;  // also search from scratch and compare
@@ -188,6 +194,14 @@ private:
             //  now (refreshUncovered)
             bitSet uncovered_;
 
+            //- Cells that are holes only because a body's surface passes
+            //  through them (surfaceCells hole)
+            bitSet surfaceHoleCells_;
+
+            //- Cells a body's surface passes through that stay acceptors
+            //  in this update: their acceptor layer has no solved donor
+            bitSet surfaceAcceptors_;
+
             //- Per zone: acceptor (global cell) -> last local donor cell
             List<Map<label>> lastDonor_;
 
@@ -240,6 +254,7 @@ private:
             label nOrphans = 0;
             label nTracked = 0;
             label nFallback = 0;
+            label nSurfaceAcceptors = 0;
             scalar holes = 0;
             scalar layers = 0;
             scalar search = 0;
@@ -256,6 +271,9 @@ private:
 
 
     // Private Member Functions
+
+        //- surfaceCells: hole (true, the default) or acceptor
+        static bool readSurfaceCells(const checkedDict& dict);
 
         void readZones();
         void findBodyPatches();
@@ -293,7 +311,8 @@ private:
 
         //- Holes: the cells whose centre is inside another zone's body;
         //  the other cells that contain a sample of its surface are holes
-        //  too (surfaceCells hole) or acceptors
+        //  too (surfaceCells hole, but those in surfaceAcceptors_) or
+        //  acceptors
         void cutHoles
         (
             const PtrList<closedSurfaceInside>& surfaces,
@@ -404,6 +423,18 @@ private:
             PstreamBuffers& candBufs,
             const label nAcceptors
         ) const;
+
+        //- Check of the holes (surfaceCells hole): takes the acceptors and
+        //  their best donors; the surface holes within nLayers face
+        //  neighbours of an acceptor without a solved donor (none, or an
+        //  acceptor or hole of the other zone, as where a thin part of a
+        //  body reaches to the block's fringe) join surfaceAcceptors_;
+        //  gives whether any did on any processor
+        bool keepSurfaceAcceptors
+        (
+            const labelList& acceptors,
+            const List<donorCandidate>& best
+        );
 
         //- Orphan phase: takes the acceptors and their donors; reports the
         //  acceptors without a donor and stops (stopOnOrphans) or makes

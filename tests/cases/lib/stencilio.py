@@ -83,6 +83,18 @@ def inside_outline(C, X, faces, face_ids):
     return np.sum(cond & (xc > x), axis=1) % 2 == 1
 
 
+def face_centre(P):
+    """The centre of the face with points P as OpenFOAM defines it: the
+    centroids of the triangles fanned round the point average, weighted by
+    their areas (the point average of a planar parallelogram)."""
+    c = P.mean(axis=0)
+    if len(P) == 3:
+        return c
+    Q = np.roll(P, -1, axis=0)
+    a = np.linalg.norm(np.cross(Q - P, c - P), axis=1)
+    return ((P + Q + c)*a[:, None]).sum(axis=0)/(3*a.sum()) if a.sum() > 0 else c
+
+
 def surface_sample_cells(X, faces, owner, neighbour, face_ids, cells, tol=1e-9):
     """Which of the given cells (a boolean mask over all cells) contain a
     sample of the given wall faces (their points, edge midpoints and
@@ -95,7 +107,7 @@ def surface_sample_cells(X, faces, owner, neighbour, face_ids, cells, tol=1e-9):
         P = X[f]
         samples.extend(P)
         samples.extend(0.5*(P + np.roll(P, -1, axis=0)))
-        samples.append(P.mean(axis=0))
+        samples.append(face_centre(P))
     S = np.array(samples)
     n = len(cells)
     lo = np.full((n, 3), np.inf)
