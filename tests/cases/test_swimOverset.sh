@@ -2,7 +2,7 @@
 # swimFoam's overset stencil (libswimOverset, method swimOverset) on the
 # tethered foil's moving C-grid, stock overPimpleDyMFoam, with the low-noise
 # options (nLayers 2, refreshUncovered, surfaceCells hole; the defaults run
-# in the multi-block and cownoseRay tests):
+# in the cownoseRay test, surfaceCells acceptor in the multi-block test):
 # - 50 steps of the moving block with checkTracking: every tracked donor is
 #   compared with a search from scratch (the run stops on any difference),
 #   and the tracking really is used (tracked = acceptors after step 1);
@@ -157,7 +157,7 @@ badRun() {  # name, expected message, then the edits
 badRun unknownPatch "holeCuttingPatches: no patch matches 'fin'" \
     'foamDictionary system/fvSchemes -entry oversetInterpolation/holeCuttingPatches -add "(foil fin)" > /dev/null'
 badRun noZoneID "needs the cell field zoneID" 'rm 0/zoneID'
-badRun surfaceCells "surfaceCells fluid is not one of acceptor" \
+badRun surfaceCells "surfaceCells fluid is not one of hole" \
     'foamDictionary system/fvSchemes -entry oversetInterpolation/surfaceCells -set fluid > /dev/null'
 badRun orphans "acceptor cells have no donor" \
     'foamDictionary system/fvSchemes -entry oversetInterpolation/holeCuttingPatches -add "(foil inlet outlet topAndBottom)" > /dev/null'

@@ -7,7 +7,8 @@
 #   another zone and every such cell is a hole (independent crossing-number
 #   test against each foil's outline), in all three zones; the background
 #   cells that a foil's surface passes through (a sample of its faces in
-#   their boxes) are acceptors;
+#   their boxes) are acceptors (surfaceCells acceptor: the block cells
+#   that the other foil crosses have no independent box test);
 # - serial, 2 ranks (simple along x) and 3 ranks (along y) give the same
 #   donors for every acceptor and the same weights to 1e-12.
 . "$(dirname "$0")/lib/common.sh"
@@ -23,7 +24,8 @@ done
 setEntry system/controlDict functions "{}"
 setEntry system/controlDict libs "(overset swimOverset)"
 foamDictionary system/fvSchemes -entry oversetInterpolation -set \
-    "{ method swimOverset; log true; writeStencil true; checkTracking true; }" > /dev/null
+    "{ method swimOverset; log true; writeStencil true; checkTracking true;
+       surfaceCells acceptor; }" > /dev/null
 
 # The background, block 1 (region foil, as the tutorial's Allrun), block 2
 run swimFoilCGrid
@@ -112,7 +114,7 @@ print(f"holes {holes.sum()} (per zone {[int(np.sum(holes & (zone == z))) for z i
 assert all(np.sum(holes & (zone == z)) > 0 for z in range(3))
 assert np.array_equal(holes, expected)
 # the background's cells (boxes) that a foil's surface passes through and
-# that are not holes are acceptors (surfaceCells acceptor, the default)
+# that are not holes are acceptors (surfaceCells acceptor)
 crossed &= ~holes
 print(f"background cells crossed by a foil's surface, not holes: {crossed.sum()}, "
       f"acceptors among them: {np.sum(crossed & (types == 1))}")

@@ -50,7 +50,7 @@ from .series import (segments, join, read_series, body_history, solver_cost,
                      step_time)
 from .dictionary import Dictionary, foam_dictionary, value, scalar, vector, word
 from .kinematics import frequency
-from .cycles import mean_over, period_means, trailing_means
+from .cycles import mean_over, period_means, step_noise, trailing_means
 from .fields import (read_vector_list, read_scalar_list, read_label_list,
                      read_face_list, mesh_cells, read_header)
 from .surfaces import (read_stl, enclosed_volume, connected_parts,
@@ -64,7 +64,7 @@ __all__ = [
     "step_time", "write_table", "mesh_cells", "read_header",
     "Dictionary", "foam_dictionary", "value", "scalar", "vector", "word",
     "frequency",
-    "mean_over", "period_means", "trailing_means", "read_vector_list",
+    "mean_over", "period_means", "step_noise", "trailing_means", "read_vector_list",
     "read_scalar_list", "read_label_list", "read_face_list",
     "read_stl", "enclosed_volume", "connected_parts", "consistently_oriented",
     "InputError", "run_main", "output_directory",

@@ -49,3 +49,21 @@ def trailing_means(ts, values, windows):
     means = (integral - np.interp(start, ts, integral))/windows
     means[start < ts[0]] = np.nan
     return means
+
+
+def step_noise(ts, values, t0, t1, window=11):
+    """Step-to-step noise of a sampled signal: the rms of the samples with
+    t0 <= t <= t1 minus their centred moving average over `window` samples
+    (odd), each average taken over samples of that range only (so the
+    residual is over the samples window//2 from either end of it)."""
+    import numpy as np
+    if window < 1 or window % 2 == 0:
+        raise ValueError(f"step_noise: window {window} must be a positive odd number")
+    ts = np.asarray(ts, dtype=float)
+    v = np.asarray(values, dtype=float)[(ts >= t0) & (ts <= t1)]
+    if v.size < window:
+        return float("nan")
+    average = np.convolve(v, np.ones(window)/window, mode="valid")
+    half = window//2
+    residual = v[half:v.size - half] - average
+    return float(np.sqrt(np.mean(residual**2)))

@@ -314,6 +314,22 @@ def test_dictionary_errors_name_the_entry(dictionary):
         k.vector("type")
 
 
+def test_step_noise_closed_form():
+    # a line plus +-a on alternate samples: the 11-sample centred average
+    # keeps the line and -+a/11 of the alternation (six of the eleven
+    # samples have the centre's opposite sign), so the residual is +-12a/11
+    # wherever the window fits; a line alone has none
+    ts = np.arange(100)*0.01
+    a = 0.3
+    line = 2 + 5*ts
+    alternating = line + a*(-1.0)**np.arange(100)
+    assert math.isclose(swimfoam.step_noise(ts, alternating, 0.2, 0.8), 12*a/11, rel_tol=1e-12)
+    assert swimfoam.step_noise(ts, line, 0, 1) < 1e-13
+    assert math.isnan(swimfoam.step_noise(ts, line, 0, 0.05))
+    with pytest.raises(ValueError, match="window 10"):
+        swimfoam.step_noise(ts, line, 0, 1, window=10)
+
+
 def test_period_means_closed_form():
     # U = 1 + sin(2 pi t/T) sampled from one step after 0: every full
     # period's mean is 1 (trapezoidal rule exact for a full sine period)
