@@ -523,6 +523,39 @@ Foam::point Foam::swimOversetStencil::cellCentre
 }
 
 
+bool Foam::swimOversetStencil::wasHole(const label celli) const
+{
+    // The old holes as cutHoles finds them: the cells the old surfaces
+    // passed through where those are holes, and the cells whose old centre
+    // lies inside another zone's old body
+    if (old_.surfaceCells.test(celli))
+    {
+        return true;
+    }
+    const label zonei = zoneID()[celli];
+    bool centred = false;
+    point c = mesh_.cellCentres()[celli];
+    forAll(old_.surfaces, bodyZone)
+    {
+        if (bodyZone == zonei || !old_.surfaces.set(bodyZone))
+        {
+            continue;
+        }
+        const closedSurfaceInside& surf = old_.surfaces[bodyZone];
+        if (!centred && old_.zoneMove[zonei] > 0)
+        {
+            c = cellCentre(celli, mesh_.oldPoints());
+            centred = true;
+        }
+        if (surf.bounds().contains(c) && surf.inside(c))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
 void Foam::swimOversetStencil::refreshUncovered()
 {
     // The cells that were holes at the start of the step (the mesh's old
@@ -532,74 +565,93 @@ void Foam::swimOversetStencil::refreshUncovered()
     uncovered_.reset();
     uncovered_.resize(mesh_.nCells());
     const pointField& oldPoints = mesh_.oldPoints();
+    old_.surfaces.clear();
+    old_.zoneMove.clear();
+    old_.surfaceCells.reset();
+    old_.surfaceCells.resize(mesh_.nCells());
     if (&oldPoints == &mesh_.points())
     {
         return;
     }
     List<pointField> oldSamples;
-    const PtrList<closedSurfaceInside> oldSurfaces =
-        bodySurfaces(oldPoints, oldSamples);
+    old_.surfaces = bodySurfaces(oldPoints, oldSamples);
     // Each zone's largest point displacement in the step: a zone that has
     // not moved has its old cell centres where they are now
-    scalarList zoneMove(nZones_, Zero);
+    old_.zoneMove.setSize(nZones_);
+    old_.zoneMove = Zero;
     forAll(zonePoints_, zonei)
     {
+        scalar& move = old_.zoneMove[zonei];
         for (const label pointi : zonePoints_[zonei])
         {
-            zoneMove[zonei] = max
-            (
-                zoneMove[zonei],
-                magSqr(mesh_.points()[pointi] - oldPoints[pointi])
-            );
+            move = max(move, magSqr(mesh_.points()[pointi] - oldPoints[pointi]));
         }
-        zoneMove[zonei] = std::sqrt(zoneMove[zonei]);
+        move = std::sqrt(move);
     }
-    const scalar maxMove = max(zoneMove);
-    const labelList& zoneID = this->zoneID();
-    const pointField& C = mesh_.cellCentres();
-    // The old holes as cutHoles finds them, the cells the old surfaces
-    // passed through too where they are holes
-    const labelList oldSurfaceCells
-    (
-        surfaceHoles_
-      ? surfaceCells(oldSamples, oldPoints, zoneMove)
-      : labelList()
-    );
-    for (const label celli : oldSurfaceCells)
+    const scalar maxMove = max(old_.zoneMove);
+    if (surfaceHoles_)
     {
-        if (cellTypes_[celli] != HOLE)
+        for
+        (
+            const label celli
+          : surfaceCells(oldSamples, oldPoints, old_.zoneMove)
+        )
         {
-            cellTypes_[celli] = INTERPOLATED;
-            uncovered_.set(celli);
+            old_.surfaceCells.set(celli);
+            if (cellTypes_[celli] != HOLE)
+            {
+                cellTypes_[celli] = INTERPOLATED;
+                uncovered_.set(celli);
+            }
         }
     }
-    forAll(oldSurfaces, bodyZone)
+    forAll(old_.surfaces, bodyZone)
     {
-        if (!oldSurfaces.set(bodyZone))
+        if (!old_.surfaces.set(bodyZone))
         {
             continue;
         }
         // The cells move with their zones: the old body's box, grown by
         // the step's largest displacement, holds their current boxes
-        const closedSurfaceInside& surf = oldSurfaces[bodyZone];
-        boundBox near(surf.bounds());
+        boundBox near(old_.surfaces[bodyZone].bounds());
         near.min() -= vector::uniform(maxMove);
         near.max() += vector::uniform(maxMove);
         for (const label celli : cellsNear(near, bodyZone))
         {
-            if (cellTypes_[celli] == HOLE || uncovered_.test(celli))
-            {
-                continue;
-            }
-            const point old =
-                zoneMove[zoneID[celli]] > 0
-              ? cellCentre(celli, oldPoints)
-              : C[celli];
-            if (surf.bounds().contains(old) && surf.inside(old))
+            if
+            (
+                cellTypes_[celli] != HOLE
+             && !uncovered_.test(celli)
+             && wasHole(celli)
+            )
             {
                 cellTypes_[celli] = INTERPOLATED;
                 uncovered_.set(celli);
             }
+        }
+    }
+}
+
+
+void Foam::swimOversetStencil::refreshUncovered(const labelList& kept)
+{
+    // Again, with the surface holes in kept turned acceptors: the cells
+    // uncovered before still are (they are not holes now either), and of
+    // the kept cells those that were holes at the start of the step
+    for (const label celli : uncovered_)
+    {
+        cellTypes_[celli] = INTERPOLATED;
+    }
+    if (old_.zoneMove.empty())
+    {
+        return;
+    }
+    for (const label celli : kept)
+    {
+        if (!uncovered_.test(celli) && wasHole(celli))
+        {
+            cellTypes_[celli] = INTERPOLATED;
+            uncovered_.set(celli);
         }
     }
 }
@@ -970,10 +1022,17 @@ Foam::label Foam::swimOversetStencil::findDonor
 }
 
 
-Foam::labelList Foam::swimOversetStencil::markAcceptors()
+Foam::labelList Foam::swimOversetStencil::markAcceptors
+(
+    const labelList* kept
+)
 {
     addLayers();
-    if (refreshUncovered_)
+    if (refreshUncovered_ && kept)
+    {
+        refreshUncovered(*kept);
+    }
+    else if (refreshUncovered_)
     {
         refreshUncovered();
     }
@@ -1180,7 +1239,8 @@ Foam::List<Foam::donorCandidate> Foam::swimOversetStencil::bestDonors
 bool Foam::swimOversetStencil::keepSurfaceAcceptors
 (
     const labelList& acceptors,
-    const List<donorCandidate>& best
+    const List<donorCandidate>& best,
+    labelList& kept
 )
 {
     // A hole's acceptor layer must take its values from cells that solve:
@@ -1203,7 +1263,7 @@ bool Foam::swimOversetStencil::keepSurfaceAcceptors
             front[acceptors[k]] = 1;
         }
     }
-    label nKept = 0;
+    DynamicList<label> newlyKept;
     for (label l = 0; l < nLayers_; ++l)
     {
         labelList nbrFront;
@@ -1215,7 +1275,7 @@ bool Foam::swimOversetStencil::keepSurfaceAcceptors
             {
                 if (surfaceAcceptors_.set(celli))
                 {
-                    ++nKept;
+                    newlyKept.append(celli);
                 }
             }
             else if (cellTypes_[celli] == INTERPOLATED)
@@ -1248,7 +1308,8 @@ bool Foam::swimOversetStencil::keepSurfaceAcceptors
         }
         front.transfer(next);
     }
-    return returnReduce(nKept, sumOp<label>()) > 0;
+    kept.transfer(newlyKept);
+    return returnReduce(kept.size(), sumOp<label>()) > 0;
 }
 
 
@@ -1573,10 +1634,11 @@ void Foam::swimOversetStencil::calculate()
     labelList acceptors;
     List<donorCandidate> best;
     autoPtr<neighbourCells> nbrPtr;
-    while (true)
+    labelList kept;
+    for (bool again = false; ; again = true)
     {
         addProfiling(layers, "swimOverset::layers");
-        acceptors = markAcceptors();
+        acceptors = markAcceptors(again ? &kept : nullptr);
         stats.layers += stats.lap();
         endProfiling(layers);
 
@@ -1592,7 +1654,7 @@ void Foam::swimOversetStencil::calculate()
 
         best = bestDonors(candBufs, acceptors.size());
         endProfiling(donors);
-        if (!surfaceHoles_ || !keepSurfaceAcceptors(acceptors, best))
+        if (!surfaceHoles_ || !keepSurfaceAcceptors(acceptors, best, kept))
         {
             break;
         }

@@ -194,6 +194,20 @@ private:
             //  now (refreshUncovered)
             bitSet uncovered_;
 
+            //- The bodies at the start of the step (refreshUncovered)
+            struct
+            {
+                //- Each zone's body surface at the old points
+                PtrList<closedSurfaceInside> surfaces;
+
+                //- The cells the old surfaces passed through (surfaceCells
+                //  hole)
+                bitSet surfaceCells;
+
+                //- Each zone's largest point displacement in the step
+                scalarList zoneMove;
+            } old_;
+
             //- Cells that are holes only because a body's surface passes
             //  through them (surfaceCells hole)
             bitSet surfaceHoleCells_;
@@ -291,8 +305,16 @@ private:
         point cellCentre(const label celli, const pointField& points) const;
 
         //- Cells that were holes at the start of the step and are ordinary
-        //  cells now become acceptors for this update
+        //  cells now become acceptors for this update (sets old_)
         void refreshUncovered();
+
+        //- The same after the surface holes in kept turned acceptors
+        //  (the uncovered cells found before, and of the kept ones those
+        //  that were holes)
+        void refreshUncovered(const labelList& kept);
+
+        //- Was the cell a hole at the start of the step? (old_)
+        bool wasHole(const label celli) const;
 
         //- The cells of every zone but skipZone whose bounding box meets bb
         //  (each zone's octree)
@@ -377,9 +399,10 @@ private:
         ) const;
 
         //- Acceptor phase: adds the layers round the holes and overset
-        //  patches and the uncovered cells (refreshUncovered) to the
-        //  holes in cellTypes_; gives the local acceptor cells
-        labelList markAcceptors();
+        //  patches and the uncovered cells (refreshUncovered; again after
+        //  the surface holes in kept turned acceptors) to the holes in
+        //  cellTypes_; gives the local acceptor cells
+        labelList markAcceptors(const labelList* kept);
 
         //- Exchange phase: takes the local acceptors; gives every
         //  processor's acceptors (centres, zones, global cells)
@@ -433,7 +456,8 @@ private:
         bool keepSurfaceAcceptors
         (
             const labelList& acceptors,
-            const List<donorCandidate>& best
+            const List<donorCandidate>& best,
+            labelList& kept
         );
 
         //- Orphan phase: takes the acceptors and their donors; reports the
