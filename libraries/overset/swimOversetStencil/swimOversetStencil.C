@@ -72,6 +72,21 @@ namespace
 
 // * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
 
+bool Foam::swimOversetStencil::readSurfaceCells(const checkedDict& dict)
+{
+    const word mode = dict.getOrDefault<word>("surfaceCells", "hole");
+    if (mode != "acceptor" && mode != "hole")
+    {
+        FatalIOErrorInFunction(dict)
+            << "surfaceCells " << mode << " is not one of hole (the cells a"
+            << " body's surface passes through are holes, but where their"
+            << " acceptor layer would find no solved donor) or acceptor"
+            << " (they are acceptors)." << exit(FatalIOError);
+    }
+    return mode == "hole";
+}
+
+
 void Foam::swimOversetStencil::readZones()
 {
     const labelList& zoneID = this->zoneID();
@@ -426,13 +441,23 @@ void Foam::swimOversetStencil::cutHoles
     // inside it, and as it moves the cells round it would change between
     // hole, acceptor and fluid cell every few steps; they are holes
     // (surfaceCells hole) or acceptors
+    // (surfaceCells hole), but those whose acceptor layer would find no
+    // solved donor (keepSurfaceAcceptors), or acceptors
+    surfaceHoleCells_.reset();
+    surfaceHoleCells_.resize(mesh_.nCells());
     for (const label celli : surfaceCells(samples, mesh_.points(), {}))
     {
-        if (surfaceHoles_)
+        if (cellTypes_[celli] == HOLE)
+        {
+            // Inside the body, or listed before (a cell holds many samples)
+            continue;
+        }
+        if (surfaceHoles_ && !surfaceAcceptors_.test(celli))
         {
             cellTypes_[celli] = HOLE;
+            surfaceHoleCells_.set(celli);
         }
-        else if (cellTypes_[celli] != HOLE)
+        else
         {
             cellTypes_[celli] = INTERPOLATED;
         }
@@ -498,6 +523,39 @@ Foam::point Foam::swimOversetStencil::cellCentre
 }
 
 
+bool Foam::swimOversetStencil::wasHole(const label celli) const
+{
+    // The old holes as cutHoles finds them: the cells the old surfaces
+    // passed through where those are holes, and the cells whose old centre
+    // lies inside another zone's old body
+    if (old_.surfaceCells.test(celli))
+    {
+        return true;
+    }
+    const label zonei = zoneID()[celli];
+    bool centred = false;
+    point c = mesh_.cellCentres()[celli];
+    forAll(old_.surfaces, bodyZone)
+    {
+        if (bodyZone == zonei || !old_.surfaces.set(bodyZone))
+        {
+            continue;
+        }
+        const closedSurfaceInside& surf = old_.surfaces[bodyZone];
+        if (!centred && old_.zoneMove[zonei] > 0)
+        {
+            c = cellCentre(celli, mesh_.oldPoints());
+            centred = true;
+        }
+        if (surf.bounds().contains(c) && surf.inside(c))
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
 void Foam::swimOversetStencil::refreshUncovered()
 {
     // The cells that were holes at the start of the step (the mesh's old
@@ -507,74 +565,93 @@ void Foam::swimOversetStencil::refreshUncovered()
     uncovered_.reset();
     uncovered_.resize(mesh_.nCells());
     const pointField& oldPoints = mesh_.oldPoints();
+    old_.surfaces.clear();
+    old_.zoneMove.clear();
+    old_.surfaceCells.reset();
+    old_.surfaceCells.resize(mesh_.nCells());
     if (&oldPoints == &mesh_.points())
     {
         return;
     }
     List<pointField> oldSamples;
-    const PtrList<closedSurfaceInside> oldSurfaces =
-        bodySurfaces(oldPoints, oldSamples);
+    old_.surfaces = bodySurfaces(oldPoints, oldSamples);
     // Each zone's largest point displacement in the step: a zone that has
     // not moved has its old cell centres where they are now
-    scalarList zoneMove(nZones_, Zero);
+    old_.zoneMove.setSize(nZones_);
+    old_.zoneMove = Zero;
     forAll(zonePoints_, zonei)
     {
+        scalar& move = old_.zoneMove[zonei];
         for (const label pointi : zonePoints_[zonei])
         {
-            zoneMove[zonei] = max
-            (
-                zoneMove[zonei],
-                magSqr(mesh_.points()[pointi] - oldPoints[pointi])
-            );
+            move = max(move, magSqr(mesh_.points()[pointi] - oldPoints[pointi]));
         }
-        zoneMove[zonei] = std::sqrt(zoneMove[zonei]);
+        move = std::sqrt(move);
     }
-    const scalar maxMove = max(zoneMove);
-    const labelList& zoneID = this->zoneID();
-    const pointField& C = mesh_.cellCentres();
-    // The old holes as cutHoles finds them, the cells the old surfaces
-    // passed through too where they are holes
-    const labelList oldSurfaceCells
-    (
-        surfaceHoles_
-      ? surfaceCells(oldSamples, oldPoints, zoneMove)
-      : labelList()
-    );
-    for (const label celli : oldSurfaceCells)
+    const scalar maxMove = max(old_.zoneMove);
+    if (surfaceHoles_)
     {
-        if (cellTypes_[celli] != HOLE)
+        for
+        (
+            const label celli
+          : surfaceCells(oldSamples, oldPoints, old_.zoneMove)
+        )
         {
-            cellTypes_[celli] = INTERPOLATED;
-            uncovered_.set(celli);
+            old_.surfaceCells.set(celli);
+            if (cellTypes_[celli] != HOLE)
+            {
+                cellTypes_[celli] = INTERPOLATED;
+                uncovered_.set(celli);
+            }
         }
     }
-    forAll(oldSurfaces, bodyZone)
+    forAll(old_.surfaces, bodyZone)
     {
-        if (!oldSurfaces.set(bodyZone))
+        if (!old_.surfaces.set(bodyZone))
         {
             continue;
         }
         // The cells move with their zones: the old body's box, grown by
         // the step's largest displacement, holds their current boxes
-        const closedSurfaceInside& surf = oldSurfaces[bodyZone];
-        boundBox near(surf.bounds());
+        boundBox near(old_.surfaces[bodyZone].bounds());
         near.min() -= vector::uniform(maxMove);
         near.max() += vector::uniform(maxMove);
         for (const label celli : cellsNear(near, bodyZone))
         {
-            if (cellTypes_[celli] == HOLE || uncovered_.test(celli))
-            {
-                continue;
-            }
-            const point old =
-                zoneMove[zoneID[celli]] > 0
-              ? cellCentre(celli, oldPoints)
-              : C[celli];
-            if (surf.bounds().contains(old) && surf.inside(old))
+            if
+            (
+                cellTypes_[celli] != HOLE
+             && !uncovered_.test(celli)
+             && wasHole(celli)
+            )
             {
                 cellTypes_[celli] = INTERPOLATED;
                 uncovered_.set(celli);
             }
+        }
+    }
+}
+
+
+void Foam::swimOversetStencil::refreshUncovered(const labelList& kept)
+{
+    // Again, with the surface holes in kept turned acceptors: the cells
+    // uncovered before still are (they are not holes now either), and of
+    // the kept cells those that were holes at the start of the step
+    for (const label celli : uncovered_)
+    {
+        cellTypes_[celli] = INTERPOLATED;
+    }
+    if (old_.zoneMove.empty())
+    {
+        return;
+    }
+    for (const label celli : kept)
+    {
+        if (!uncovered_.test(celli) && wasHole(celli))
+        {
+            cellTypes_[celli] = INTERPOLATED;
+            uncovered_.set(celli);
         }
     }
 }
@@ -945,10 +1022,17 @@ Foam::label Foam::swimOversetStencil::findDonor
 }
 
 
-Foam::labelList Foam::swimOversetStencil::markAcceptors()
+Foam::labelList Foam::swimOversetStencil::markAcceptors
+(
+    const labelList* kept
+)
 {
     addLayers();
-    if (refreshUncovered_)
+    if (refreshUncovered_ && kept)
+    {
+        refreshUncovered(*kept);
+    }
+    else if (refreshUncovered_)
     {
         refreshUncovered();
     }
@@ -1149,6 +1233,83 @@ Foam::List<Foam::donorCandidate> Foam::swimOversetStencil::bestDonors
         }
     }
     return best;
+}
+
+
+bool Foam::swimOversetStencil::keepSurfaceAcceptors
+(
+    const labelList& acceptors,
+    const List<donorCandidate>& best,
+    labelList& kept
+)
+{
+    // A hole's acceptor layer must take its values from cells that solve:
+    // where a thin part of a body (a fin tip) reaches to about a cell from
+    // its block's outer fringe, the layer round the cells its surface
+    // passes through lies over the block's own acceptors, and the two
+    // fringes interpolate from each other (on the cownose ray's default
+    // block a loop with gain 1.1: the linear solvers diverge in the first
+    // step). The surface holes within nLayers face neighbours of such an
+    // acceptor stay acceptors, as with surfaceCells acceptor
+    const labelList& own = mesh_.faceOwner();
+    const labelList& nei = mesh_.faceNeighbour();
+    const label nInternal = mesh_.nInternalFaces();
+
+    labelList front(mesh_.nCells(), 0);
+    forAll(best, k)
+    {
+        if (!best[k].valid() || best[k].fringe)
+        {
+            front[acceptors[k]] = 1;
+        }
+    }
+    DynamicList<label> newlyKept;
+    for (label l = 0; l < nLayers_; ++l)
+    {
+        labelList nbrFront;
+        syncTools::swapBoundaryCellList(mesh_, front, nbrFront);
+        labelList next(mesh_.nCells(), 0);
+        auto reach = [&](const label celli)
+        {
+            if (surfaceHoleCells_.test(celli) && cellTypes_[celli] == HOLE)
+            {
+                if (surfaceAcceptors_.set(celli))
+                {
+                    newlyKept.append(celli);
+                }
+            }
+            else if (cellTypes_[celli] == INTERPOLATED)
+            {
+                next[celli] = 1;
+            }
+        };
+        for (label facei = 0; facei < nInternal; ++facei)
+        {
+            if (front[own[facei]])
+            {
+                reach(nei[facei]);
+            }
+            if (front[nei[facei]])
+            {
+                reach(own[facei]);
+            }
+        }
+        for (label facei = nInternal; facei < mesh_.nFaces(); ++facei)
+        {
+            const label patchi = mesh_.boundaryMesh().whichPatch(facei);
+            if
+            (
+                mesh_.boundaryMesh()[patchi].coupled()
+             && nbrFront[facei - nInternal]
+            )
+            {
+                reach(own[facei]);
+            }
+        }
+        front.transfer(next);
+    }
+    kept.transfer(newlyKept);
+    return returnReduce(kept.size(), sumOp<label>()) > 0;
 }
 
 
@@ -1374,7 +1535,8 @@ void Foam::swimOversetStencil::writeLog(const updateStats& stats) const
         returnReduce(interpolationCells_.size(), sumOp<label>()),
         stats.nOrphans,
         returnReduce(stats.nTracked, sumOp<label>()),
-        returnReduce(stats.nFallback, sumOp<label>())
+        returnReduce(stats.nFallback, sumOp<label>()),
+        stats.nSurfaceAcceptors
     });
     const scalarList times
     ({
@@ -1389,7 +1551,8 @@ void Foam::swimOversetStencil::writeLog(const updateStats& stats) const
         << " acceptors " << counts[1]
         << " orphans " << counts[2]
         << " tracked " << counts[3]
-        << " fallback weights " << counts[4] << nl
+        << " fallback weights " << counts[4]
+        << " surface acceptors " << counts[5] << nl
         << "swimOverset: time [s] holes " << times[0]
         << " layers " << times[1]
         << " search " << times[2]
@@ -1417,7 +1580,7 @@ void Foam::swimOversetStencil::writeLog(const updateStats& stats) const
                 const char* column :
                 {
                     "holes", "acceptors", "orphans", "tracked", "fallback",
-                    "tHoles [s]", "tLayers [s]", "tSearch [s]",
+                    "surfaceAcceptors", "tHoles [s]", "tLayers [s]", "tSearch [s]",
                     "tExchange [s]", "tWeights [s]"
                 }
             )
@@ -1453,6 +1616,8 @@ void Foam::swimOversetStencil::calculate()
     // 1. Holes (each zone's octree checked against its points once per
     // update)
     treeChecked_ = false;
+    surfaceAcceptors_.reset();
+    surfaceAcceptors_.resize(mesh_.nCells());
     addProfiling(holes, "swimOverset::holes");
     {
         List<pointField> samples;
@@ -1460,26 +1625,49 @@ void Foam::swimOversetStencil::calculate()
             bodySurfaces(mesh_.points(), samples);
         cutHoles(surfaces, samples);
     }
+    const labelList cutTypes(cellTypes_);
     stats.holes = stats.lap();
     endProfiling(holes);
 
-    // 2. Acceptor layers
-    addProfiling(layers, "swimOverset::layers");
-    const labelList acceptors(markAcceptors());
-    stats.layers = stats.lap();
-    endProfiling(layers);
+    // 2.-3. Acceptor layers and donors; again, with surface holes turned
+    // acceptors, while some hole's layer finds no solved donor
+    labelList acceptors;
+    List<donorCandidate> best;
+    autoPtr<neighbourCells> nbrPtr;
+    labelList kept;
+    for (bool again = false; ; again = true)
+    {
+        addProfiling(layers, "swimOverset::layers");
+        acceptors = markAcceptors(again ? &kept : nullptr);
+        stats.layers += stats.lap();
+        endProfiling(layers);
 
-    // 3. Every processor searches every acceptor (few) in its zones
-    addProfiling(donors, "swimOverset::donors");
-    const acceptorLists all(gatherAcceptors(acceptors, gi));
-    stats.exchange += stats.lap();
+        // Every processor searches every acceptor (few) in its zones
+        addProfiling(donors, "swimOverset::donors");
+        const acceptorLists all(gatherAcceptors(acceptors, gi));
+        stats.exchange += stats.lap();
 
-    const neighbourCells nbr(swapNeighbours(gi));
-    PstreamBuffers candBufs(Pstream::commsTypes::nonBlocking);
-    stats.nTracked = searchDonors(all, nbr, candBufs);
-    stats.search = stats.lap();
+        nbrPtr.reset(new neighbourCells(swapNeighbours(gi)));
+        PstreamBuffers candBufs(Pstream::commsTypes::nonBlocking);
+        stats.nTracked = searchDonors(all, *nbrPtr, candBufs);
+        stats.search += stats.lap();
 
-    const List<donorCandidate> best(bestDonors(candBufs, acceptors.size()));
+        best = bestDonors(candBufs, acceptors.size());
+        endProfiling(donors);
+        if (!surfaceHoles_ || !keepSurfaceAcceptors(acceptors, best, kept))
+        {
+            break;
+        }
+        cellTypes_ = cutTypes;
+        for (const label celli : surfaceAcceptors_)
+        {
+            cellTypes_[celli] = INTERPOLATED;
+        }
+    }
+    stats.nSurfaceAcceptors =
+        returnReduce(label(surfaceAcceptors_.count()), sumOp<label>());
+    const neighbourCells& nbr = *nbrPtr;
+    addProfiling(donors, "swimOverset::stencils");
 
     // 4. Orphans
     stats.nOrphans = handleOrphans(acceptors, best);
@@ -1560,10 +1748,7 @@ Foam::swimOversetStencil::swimOversetStencil
         dict.getOrDefault<wordRes>("holeCuttingPatches", wordRes())
     ),
     refreshUncovered_(dict.getOrDefault<bool>("refreshUncovered", true)),
-    surfaceHoles_
-    (
-        dict.getOrDefault<word>("surfaceCells", "acceptor") == "hole"
-    ),
+    surfaceHoles_(readSurfaceCells(dict)),
     stopOnOrphans_(dict.getOrDefault<bool>("stopOnOrphans", true)),
     tracking_(dict.getOrDefault<bool>("tracking", true)),
     checkTracking_(dict.getOrDefault<bool>("checkTracking", false)),
@@ -1581,17 +1766,6 @@ Foam::swimOversetStencil::swimOversetStencil
     cellInterpolationWeight_(mesh.nCells(), Zero)
 {
     nonInterpolatedFields_.insert("cellTypes");
-
-    const word surfaceCellsMode =
-        dict.getOrDefault<word>("surfaceCells", "acceptor");
-    if (surfaceCellsMode != "acceptor" && surfaceCellsMode != "hole")
-    {
-        FatalIOErrorInFunction(dict)
-            << "surfaceCells " << surfaceCellsMode << " is not one of"
-            << " acceptor (the cells a body's surface passes through are"
-            << " acceptors) or hole (they are holes)."
-            << exit(FatalIOError);
-    }
 
     if (nLayers_ < 1 || nLayers_ > 4)
     {

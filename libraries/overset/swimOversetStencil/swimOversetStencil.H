@@ -18,8 +18,12 @@ Description
       closedSurfaceInside) is a hole. Only the cells whose bounding boxes
       meet the body's (a box query in each zone's octree) are tested. The
       other cells that contain a sample of the body's surface (its faces'
-      points, edge midpoints and centres) are holes too with surfaceCells
-      hole, acceptors by default. Nothing else becomes a hole: there is no
+      points, edge midpoints and centres) are holes too (surfaceCells hole,
+      the default; acceptors with surfaceCells acceptor), but those within
+      nLayers cells of an acceptor that finds no solved donor (where a thin
+      part of a body reaches to its block's fringe, the two fringes would
+      interpolate from each other): they stay acceptors, and the layers and
+      donors are found again. Nothing else becomes a hole: there is no
       front walk, so a block that ends close to its body cannot flood the
       background.
     - Acceptors: nLayers layers of face neighbours around the holes and
@@ -71,12 +75,14 @@ Usage
                                 // hole's values: it is interpolated for
                                 // this update and is in no donor stencil
                                 // (doc/overset.md)
-        surfaceCells    acceptor; // the cells a body's surface passes
+        surfaceCells    hole;   // the cells a body's surface passes
                                 // through (a sample of its faces'
                                 // points, edge midpoints or centres in
-                                // them): acceptors, or holes (hole: the
-                                // least force noise where the block
-                                // reaches well beyond the body)
+                                // them): holes, but those whose acceptor
+                                // layer would find no solved donor (a fin
+                                // tip near the block's fringe), which
+                                // stay acceptors; or acceptor: all
+                                // acceptors (more force noise)
         stopOnOrphans   true;   // stop when an acceptor has no donor
         tracking        true;   // start from last update's donors
         checkTracking   false;  // also search from scratch and compare
@@ -188,6 +194,28 @@ private:
             //  now (refreshUncovered)
             bitSet uncovered_;
 
+            //- The bodies at the start of the step (refreshUncovered)
+            struct
+            {
+                //- Each zone's body surface at the old points
+                PtrList<closedSurfaceInside> surfaces;
+
+                //- The cells the old surfaces passed through (surfaceCells
+                //  hole)
+                bitSet surfaceCells;
+
+                //- Each zone's largest point displacement in the step
+                scalarList zoneMove;
+            } old_;
+
+            //- Cells that are holes only because a body's surface passes
+            //  through them (surfaceCells hole)
+            bitSet surfaceHoleCells_;
+
+            //- Cells a body's surface passes through that stay acceptors
+            //  in this update: their acceptor layer has no solved donor
+            bitSet surfaceAcceptors_;
+
             //- Per zone: acceptor (global cell) -> last local donor cell
             List<Map<label>> lastDonor_;
 
@@ -240,6 +268,7 @@ private:
             label nOrphans = 0;
             label nTracked = 0;
             label nFallback = 0;
+            label nSurfaceAcceptors = 0;
             scalar holes = 0;
             scalar layers = 0;
             scalar search = 0;
@@ -257,6 +286,9 @@ private:
 
     // Private Member Functions
 
+        //- surfaceCells: hole (true, the default) or acceptor
+        static bool readSurfaceCells(const checkedDict& dict);
+
         void readZones();
         void findBodyPatches();
         void findOversetPatches();
@@ -273,8 +305,16 @@ private:
         point cellCentre(const label celli, const pointField& points) const;
 
         //- Cells that were holes at the start of the step and are ordinary
-        //  cells now become acceptors for this update
+        //  cells now become acceptors for this update (sets old_)
         void refreshUncovered();
+
+        //- The same after the surface holes in kept turned acceptors
+        //  (the uncovered cells found before, and of the kept ones those
+        //  that were holes)
+        void refreshUncovered(const labelList& kept);
+
+        //- Was the cell a hole at the start of the step? (old_)
+        bool wasHole(const label celli) const;
 
         //- The cells of every zone but skipZone whose bounding box meets bb
         //  (each zone's octree)
@@ -293,7 +333,8 @@ private:
 
         //- Holes: the cells whose centre is inside another zone's body;
         //  the other cells that contain a sample of its surface are holes
-        //  too (surfaceCells hole) or acceptors
+        //  too (surfaceCells hole, but those in surfaceAcceptors_) or
+        //  acceptors
         void cutHoles
         (
             const PtrList<closedSurfaceInside>& surfaces,
@@ -358,9 +399,10 @@ private:
         ) const;
 
         //- Acceptor phase: adds the layers round the holes and overset
-        //  patches and the uncovered cells (refreshUncovered) to the
-        //  holes in cellTypes_; gives the local acceptor cells
-        labelList markAcceptors();
+        //  patches and the uncovered cells (refreshUncovered; again after
+        //  the surface holes in kept turned acceptors) to the holes in
+        //  cellTypes_; gives the local acceptor cells
+        labelList markAcceptors(const labelList* kept);
 
         //- Exchange phase: takes the local acceptors; gives every
         //  processor's acceptors (centres, zones, global cells)
@@ -404,6 +446,19 @@ private:
             PstreamBuffers& candBufs,
             const label nAcceptors
         ) const;
+
+        //- Check of the holes (surfaceCells hole): takes the acceptors and
+        //  their best donors; the surface holes within nLayers face
+        //  neighbours of an acceptor without a solved donor (none, or an
+        //  acceptor or hole of the other zone, as where a thin part of a
+        //  body reaches to the block's fringe) join surfaceAcceptors_;
+        //  gives whether any did on any processor
+        bool keepSurfaceAcceptors
+        (
+            const labelList& acceptors,
+            const List<donorCandidate>& best,
+            labelList& kept
+        );
 
         //- Orphan phase: takes the acceptors and their donors; reports the
         //  acceptors without a donor and stops (stopOnOrphans) or makes
