@@ -22,18 +22,6 @@ import numpy as np
 import swimfoam
 
 
-def segments(t, reference):
-    """(start, end, command) of every constant stretch of the command."""
-    jumps = np.flatnonzero(np.abs(np.diff(reference)) > 1e-9) + 1
-    starts = np.concatenate(([0], jumps))
-    ends = np.concatenate((jumps, [len(t)]))
-    out = []
-    for a, b in zip(starts, ends):
-        if b - a > 1:
-            out.append((t[a], t[b - 1], reference[b - 1]))
-    return out
-
-
 def analyse(case, band, tail):
     control = swimfoam.read_table(
         os.path.join(case, "postProcessing/swimmerMotion/0/control.dat"))
@@ -45,23 +33,19 @@ def analyse(case, band, tail):
     mean = swimfoam.trailing_means(t, control["speed"], 1/f)
 
     rows = []
-    for t0, t1, command in segments(t, reference):
-        inside = (t >= t0) & (t <= t1)
-        ts, us = t[inside], mean[inside]
-        outside = np.flatnonzero(~(np.abs(us - command) <= band*command))
-        settled = ts[outside[-1] + 1] if len(outside) and outside[-1] + 1 < len(ts) \
-            else (ts[0] if not len(outside) else np.nan)
+    for a, b in swimfoam.command_segments(reference):
+        t0, t1, command = t[a], t[b - 1], reference[b - 1]
+        before = mean[a] if np.isfinite(mean[a]) else 0.0
+        r = swimfoam.step_response(t[a:b], mean[a:b], command, before,
+                                   band*command, tail)
         last = (t >= t1 - tail) & (t <= t1)
         lastPerf = (perf["time"] >= t1 - tail) & (perf["time"] <= t1)
-        before = us[0] if np.isfinite(us[0]) else 0.0
-        direction = np.sign(command - before)
-        overshoot = max(0.0, np.nanmax(direction*(us - command)))/command
         rows.append(dict(
             start=t0, end=t1, command=command,
-            settling=settled - t0,
-            overshoot=overshoot,
-            error=(np.nanmean(mean[last]) - command)/command,
-            ripple=np.nanstd(mean[last])/command,
+            settling=r["settling"],
+            overshoot=r["overshoot"]/command,
+            error=r["error"]/command,
+            ripple=r["ripple"]/command,
             frequency=np.mean(f[last]),
             power=np.mean(perf["Pin"][lastPerf])))
     return control, perf, mean, rows

@@ -16,6 +16,8 @@
     kinematics  a case's kinematics as the solver reads them (frequency
                 given or from the Strouhal number)
     cycles      time means over full kinematic periods
+    response    step responses of a controlled run: stretches of constant
+                command, settling time, overshoot, steady error
     profiling   OpenFOAM's profiling file (<time>/uniform/profiling) as
                 sections with their calls and clock time
     fields      lists in OpenFOAM files, ASCII or binary: vectors (points,
@@ -51,6 +53,7 @@ from .series import (segments, join, read_series, body_history, solver_cost,
 from .dictionary import Dictionary, foam_dictionary, value, scalar, vector, word
 from .kinematics import frequency
 from .cycles import mean_over, period_means, trailing_means
+from .response import command_segments, settling_time, overshoot, step_response
 from .fields import (read_vector_list, read_scalar_list, read_label_list,
                      read_face_list, mesh_cells, read_header)
 from .surfaces import (read_stl, enclosed_volume, connected_parts,

@@ -53,3 +53,30 @@ def test_sensors_and_action_keys():
     assert _action_text({"wavelength": 1.1}) == '{"wavelength": 1.1}'
     with pytest.raises(AgentError, match="not one of"):
         _action_text({"wavelenght": 1.1})
+
+
+def test_step_response_closed_forms():
+    # a first-order step 1 - exp(-t): inside 2 % from t = ln 50 on, no
+    # overshoot, the error at the end exp(-t)
+    t = np.linspace(0, 10, 100001)
+    y = 1 - np.exp(-t)
+    r = swimfoam.step_response(t, y, 1.0, before=0.0, band=0.02, tail=0.5)
+    assert r["settling"] == pytest.approx(math.log(50), abs=1e-4)
+    assert r["overshoot"] == 0
+    assert r["error"] == pytest.approx(-np.mean(np.exp(-t[t >= 9.5])), rel=1e-12)
+    # a second-order step, damping z: the overshoot exp(-pi z/sqrt(1 - z^2))
+    z, w = 0.3, 2.0
+    wd = w*math.sqrt(1 - z*z)
+    y = 1 - np.exp(-z*w*t)*(np.cos(wd*t) + z/math.sqrt(1 - z*z)*np.sin(wd*t))
+    assert swimfoam.overshoot(y, 1.0, 0.0) == pytest.approx(
+        math.exp(-math.pi*z/math.sqrt(1 - z*z)), abs=1e-8)
+    # a step down: the undershoot below the command, from above
+    assert swimfoam.overshoot(2 - y, 1.0, 2.0) == pytest.approx(
+        math.exp(-math.pi*z/math.sqrt(1 - z*z)), abs=1e-8)
+    # not settled at the end: nan
+    assert math.isnan(swimfoam.settling_time(t, np.sin(t), 0.0, 0.1))
+
+
+def test_command_segments():
+    ref = np.array([0, 0, 0, 5, 5, 5, 5, 2, 2, 2], dtype=float)
+    assert swimfoam.command_segments(ref) == [(0, 3), (3, 7), (7, 10)]
