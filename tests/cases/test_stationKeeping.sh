@@ -2,7 +2,9 @@
 # The station-keeping controller on the pair tutorial (schools/
 # carangiformPair2D) in line, 24 fixed steps from rest: the follower
 # (stationKeeping on its frequency) holds a gap to the leader shorter than
-# the initial 2 m, so it beats faster than f0; each decision's frequency
+# the initial 2 m, so it beats faster than f0, then (the commanded gap a
+# table stepped at step 12, as control/carangiformStation's) a longer one,
+# so it beats slower; each decision's frequency
 # (the follower's control.dat) is the PI law's for the gap recomputed here
 # from both swimmers' body.dat and the kinematics origins; a leader that is
 # not in the school, the swimmer itself and a mesh of one swimmer stop the
@@ -18,20 +20,24 @@ prepare inLine stationKeeping
 setControl "endTime $("$SWIMFOAM_PYTHON" -c "print($steps*$dt)")" "writeInterval $((steps/2))" \
            "startFrom latestTime"
 setEntry $coeffs swimmerMotionCoeffs/writePrecision 17
+gapTable="(0 1.9) (0.0575 1.9) (0.0625 2.1) (1 2.1)"
 setEntry $coeffs $follower/controller \
-    "{ type stationKeeping; leader leader; gap 1.9; input frequency; kp 2; ki 4; min 0.5; max 3; }"
+    "{ type stationKeeping; leader leader; gap table ($gapTable); input frequency; kp 2; ki 4; min 0.5; max 3; }"
 for variant in Unknown Itself; do
     rm -rf "$WORK/stationKeeping$variant"
     cp -r . "$WORK/stationKeeping$variant"
 done
 run overPimpleDyMFoam
 
-"$SWIMFOAM_PYTHON" - "$steps" <<'PY' || fail "stationKeeping decisions"
+"$SWIMFOAM_PYTHON" - "$steps" "$gapTable" <<'PY' || fail "stationKeeping decisions"
 import sys, numpy as np, swimfoam
 steps = int(sys.argv[1])
+# the commanded gap, the table's linear interpolation
+table = np.array([float(v) for v in sys.argv[2].replace("(", " ").replace(")", " ").split()]).reshape(-1, 2)
+target = lambda time: float(np.interp(time, table[:, 0], table[:, 1]))
 dmd = "constant/dynamicMeshDict"
 c = swimfoam.Dictionary(dmd, "swimmerMotionCoeffs/swimmers/follower/controller")
-kp, ki, lo, hi, target = (c.scalar(k) for k in ("kp", "ki", "min", "max", "gap"))
+kp, ki, lo, hi = (c.scalar(k) for k in ("kp", "ki", "min", "max"))
 kin = lambda s: f"swimmerMotionCoeffs/swimmers/{s}/kinematics/"
 f0 = swimfoam.scalar(dmd, kin("follower") + "frequency")
 origin = {s: np.array(swimfoam.vector(dmd, kin(s) + "origin")) for s in ("leader", "follower")}
@@ -52,7 +58,7 @@ def where(s, time):
 integral, worst, gaps = 0.0, 0.0, []
 for i in range(len(t)):
     gap = float((where("leader", t[i]) - where("follower", t[i])) @ e)
-    err = gap - target
+    err = gap - target(t[i])
     unclamped = f0 + kp*err + integral
     u = min(max(unclamped, lo), hi)
     if not ((unclamped > hi and err > 0) or (unclamped < lo and err < 0)):
@@ -60,10 +66,10 @@ for i in range(len(t)):
     worst = max(worst, abs(u - fT[i]))
     gaps.append(gap)
 print(f"{len(t)} decisions, t = {t[0]:g} to {t[-1]:g} s: gap {min(gaps):.6f} to {max(gaps):.6f} m "
-      f"(target {target:g}), target frequency {fT.min():.6g} to {fT.max():.6g} Hz (f0 = {f0:g}), "
+      f"(target 1.9 then 2.1), target frequency {fT.min():.6g} to {fT.max():.6g} Hz (f0 = {f0:g}), "
       f"largest difference from the PI law {worst:.1e} Hz")
 assert len(t) == steps and abs(gaps[0] - 2) < 1e-15
-assert (fT > f0).all() and fT.max() < hi
+assert (fT[t < 0.0575] > f0).all() and (fT[t > 0.0625] < f0).all() and fT.max() < hi
 assert worst < 1e-10
 PY
 pass "the follower's frequency is the PI law's for the gap to the leader"
