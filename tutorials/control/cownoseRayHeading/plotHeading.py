@@ -6,10 +6,11 @@
 the turning bias the controller set, and the input power against the same
 ray swimming straight: heading.png, and per stretch of constant commanded
 yaw the settling time (the period-mean yaw within +-band degrees of the
-command from then on), the overshoot and the steady error; the input
+command from then on), the overshoot (of the period mean and of the yaw
+itself), the steady error and ripple over the last `tail` seconds; the input
 energy of the turn, E = int P_in dt from the step of the command to the
-settling time and to the end, against the straight ray's over the same
-time.
+settling time and to the end (the last time both runs reached), against
+the straight ray's over the same time.
 
     plotHeading.py [--turn turn] [--straight straight] [-o heading.png]
                    [--band 1] [--tail 1]
@@ -59,10 +60,13 @@ def analyse(turn, straight, band, tail):
         t0, t1, command = t[a], t[b - 1], reference[b - 1]
         before = mean[a] if np.isfinite(mean[a]) else 0.0
         r = swimfoam.step_response(t[a:b], mean[a:b], command, before, band, tail)
+        yaw = np.interp(t[a:b], T["t"], T["yaw"])
         row = dict(start=t0, end=t1, command=command, **r,
+                   overshootYaw=swimfoam.overshoot(yaw, command, before),
                    bias=np.mean(control["bias"][(t >= t1 - tail) & (t <= t1)]))
         if a > 0:
-            for name, t_end in (("settled", t0 + r["settling"]), ("end", t1)):
+            common = min(t1, *(run["tP"][-1] for run in runs.values()))
+            for name, t_end in (("settled", t0 + r["settling"]), ("end", common)):
                 row["E_" + name] = {k: energy(v, t0, t_end) for k, v in runs.items()}
                 row["t_" + name] = t_end
         rows.append(row)
@@ -114,14 +118,15 @@ def main():
         print("%s: to t = %.4g s, yaw %.3f deg, speed %.4f m/s, centre of mass moved "
               "(%.4f, %.4f) m" % (name, run["t"][-1], run["yaw"][-1], run["speed"][-1],
                                   *run["xy"][-1]))
-    print("segment [s]   psi* [deg]  settling [s]  overshoot [deg]  steady error [deg]"
-          "  ripple [deg]  bias")
+    print("segment [s]   psi* [deg]  settling [s]  overshoot: period mean, yaw [deg]"
+          "  steady error [deg]  ripple [deg]  bias")
     for r in result["rows"]:
-        print("%5.2f-%-5.2f %9.2f  %12.2f  %15.3f  %18.3f  %12.3f  %.4f"
-              % (r["start"], r["end"], r["command"], r["settling"], r["overshoot"],
-                 r["error"], r["ripple"], r["bias"]))
+        print("%5.2f-%-5.2f %9.2f  %12s  %13.3f, %8.3f  %18.3f  %12.3f  %.4f"
+              % (r["start"], r["end"], r["command"],
+                 "%.2f" % r["settling"] if math.isfinite(r["settling"]) else "not settled",
+                 r["overshoot"], r["overshootYaw"], r["error"], r["ripple"], r["bias"]))
         for name in ("settled", "end"):
-            if "E_" + name in r:
+            if "E_" + name in r and math.isfinite(r["t_" + name]):
                 E = r["E_" + name]
                 print("    input energy %.2f-%.2f s (%s): turn %.4g J, straight %.4g J, "
                       "ratio %.4f" % (r["start"], r["t_" + name], name, E["turn"],
