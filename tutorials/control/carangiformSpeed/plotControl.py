@@ -81,10 +81,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("case", nargs="?", default=".")
     parser.add_argument("-o", "--output", default="control.png")
-    parser.add_argument("--band", type=float, default=0.02,
-                        help="settling band, fraction of the command")
-    parser.add_argument("--tail", type=float, default=4,
-                        help="seconds at a segment's end for the means")
+    swimfoam.response.add_arguments(parser, 0.02, "settling band, fraction of the command", 4)
     args = parser.parse_args()
 
     control, perf, mean, rows = analyse(args.case, args.band, args.tail)

@@ -109,10 +109,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("case", nargs="?", default="pair")
     parser.add_argument("-o", "--output", default="station.png")
-    parser.add_argument("--band", type=float, default=0.05,
-                        help="settling band [m] round the commanded gap")
-    parser.add_argument("--tail", type=float, default=5,
-                        help="seconds at a stretch's end for the means")
+    swimfoam.response.add_arguments(parser, 0.05, "settling band [m] round the commanded gap", 5)
     args = parser.parse_args()
 
     run = analyse(args.case, args.band, args.tail)

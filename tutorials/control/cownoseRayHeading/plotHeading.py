@@ -107,10 +107,7 @@ def main():
     parser.add_argument("--turn", default="turn")
     parser.add_argument("--straight", default="straight")
     parser.add_argument("-o", "--output", default="heading.png")
-    parser.add_argument("--band", type=float, default=1.0,
-                        help="settling band [deg] round the commanded yaw")
-    parser.add_argument("--tail", type=float, default=1.0,
-                        help="seconds at a stretch's end for the means")
+    swimfoam.response.add_arguments(parser, 1.0, "settling band [deg] round the commanded yaw", 1.0)
     args = parser.parse_args()
 
     result = analyse(args.turn, args.straight, args.band, args.tail)

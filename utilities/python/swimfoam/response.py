@@ -59,3 +59,12 @@ def step_response(t, y, command, before, band, tail):
                 overshoot=overshoot(y, command, before),
                 error=float(np.nanmean(y[last] - command)),
                 ripple=float(np.nanstd(y[last])))
+
+
+def add_arguments(parser, band, band_help, tail):
+    """A plotting script's --band (the settling band, default `band`,
+    described by band_help) and --tail (the seconds at a stretch's end
+    for the means, default `tail`)."""
+    parser.add_argument("--band", type=float, default=band, help=band_help)
+    parser.add_argument("--tail", type=float, default=tail,
+                        help="seconds at a stretch's end for the means")
