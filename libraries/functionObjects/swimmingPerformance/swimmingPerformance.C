@@ -9,6 +9,7 @@
 #include "profiling.H"
 #include "performanceInput.H"
 #include "performanceState.H"
+#include "endTimeStep.H"
 #include "kinematicsInput.H"
 #include "OStringStream.H"
 #include "addToRunTimeSelectionTable.H"
@@ -443,6 +444,23 @@ bool Foam::functionObjects::swimmingPerformance::write()
     if (time().writeTime())
     {
         performanceState(name(), mesh_, averager_, history_).write();
+    }
+    return true;
+}
+
+
+bool Foam::functionObjects::swimmingPerformance::adjustTimeStep()
+{
+    const scalar deltaT = time().deltaTValue();
+    const scalar landing = endTimeStep::step
+    (
+        time().endTime().value() - time().value(),
+        deltaT
+    );
+    if (landing != deltaT)
+    {
+        // The write times are Time's own adjustment, already made
+        const_cast<Time&>(time()).setDeltaT(landing, false);
     }
     return true;
 }

@@ -61,6 +61,13 @@ Description
     added later) samples the start time; a cycle it does not begin is not
     reported.
 
+    With adjustable time steps (adjustTimeStep yes) the last one or two
+    steps are shortened to land exactly on endTime (endTimeStep): v1912
+    stops a run within half a step of its end time and lands steps only on
+    write times, which after a restart from a time off the write grid lie
+    off the grid too, so the period ending at endTime would be left
+    incomplete. A fixed step should divide the run's length.
+
     At the end of the run, a summary in the log: acceleration time (the end
     of the first cycle from which on every cycle-mean speed lies within
     steadyTolerance of the final one), steady speed, forces, powers,
@@ -126,6 +133,7 @@ See also
     Foam::swimmerMotion
     Foam::swimmerSurfaceIntegrals
     Foam::cycleAverager
+    Foam::endTimeStep
     Foam::coefficientReference
     Foam::swimmingMetrics
     Foam::performanceQuantities
@@ -286,6 +294,10 @@ public:
 
         //- Write the averaging state with every time directory
         virtual bool write();
+
+        //- Land an adjustable-step run exactly on its end time
+        //  (endTimeStep), so that the period ending there is completed
+        virtual bool adjustTimeStep();
 
         //- Log the summary
         virtual bool end();
