@@ -19,17 +19,20 @@
 #      body.dat;
 #  (e) 2 ranks: an error in rank 1's own averaging state (each rank reading
 #      its own files) is printed by rank 1, naming its file.
+# A restart ends at its own end time, which swimmingPerformance's time step
+# control lands on (the last one or two steps shortened, endTimeStep): those
+# landing steps are not the uninterrupted run's and are left out of (a)-(c).
 . "$(dirname "$0")/lib/common.sh"
 tutorial="$SWIM_TOP/tutorials/selfPropelled/carangiform2D"
 f=10
 interval=0.03
 restarts="0.03 0.06 0.09 0.12 0.15"
-span=0.004             # each restart runs this long (a few steps)
+span=0.01              # each restart runs this long (5-7 steps)
 
 freshCase "$tutorial" restartExact
 ./Allrun -meshOnly > log.Allrun 2>&1 || { tail log.Allrun; fail "mesh generation"; }
 solver=$(foamDictionary -entry application -value system/controlDict)
-setControl "endTime 0.155" "maxDeltaT 0.004" "writeInterval $interval" \
+setControl "endTime 0.17" "maxDeltaT 0.004" "writeInterval $interval" \
            "startFrom latestTime"
 setEntry constant/dynamicMeshDict swimmerMotionCoeffs/kinematics/frequency $f
 setEntry constant/dynamicMeshDict swimmerMotionCoeffs/kinematics/ramp/duration 0.1
@@ -78,7 +81,9 @@ cols = ("position", "speed", "acceleration", "Fpressure", "Fviscous", "F")
 a = swimfoam.read_table(f"{base}/postProcessing/swimmerMotion/0/body.dat")
 for t in sys.argv[2:]:
     b = swimfoam.read_table(f"{base}.{t}/postProcessing/swimmerMotion/{t}/body.dat")
-    assert len(b["time"]) >= 1, f"restart from {t}: no rows"
+    # the last two rows: steps shortened to land on the restart's end time
+    b = {c: b[c][:-2] for c in ("time",) + cols}
+    assert len(b["time"]) >= 2, f"restart from {t}: fewer than 2 steps before the landing"
     idx = [int(np.argmin(np.abs(a["time"] - tb))) for tb in b["time"]]
     dt = np.abs(a["time"][idx] - b["time"]).max()
     d = max(np.abs(a[c][idx] - b[c]).max()/np.abs(a[c]).max() for c in cols)
@@ -124,7 +129,7 @@ pass "serial: every step of a run that ends between write times is in body.dat"
 
 # (b) 2 ranks, binary
 cd "$WORK/restartExactParallel"
-setControl "endTime 0.065"
+setControl "endTime 0.08"
 runDecomposed "$solver"
 for t in 0.03 0.06; do
     restartFrom "$PWD" "$t" -parallel
@@ -135,7 +140,7 @@ pass "2 ranks, binary: restarts at 0.03 and 0.06 continue the run exactly"
 
 # (c) serial, ascii at full precision
 cd "$WORK/restartExactAscii"
-setControl "endTime 0.035" "writeFormat ascii" "writePrecision 17"
+setControl "endTime 0.05" "writeFormat ascii" "writePrecision 17"
 run "$solver"
 restartFrom "$PWD" 0.03
 compareRestart "$PWD" 0.03
