@@ -58,7 +58,7 @@ import sys
 from . import dictionary, gci
 from .errors import InputError, run_main
 from .fields import read_label_list
-from .series import read_series, solver_cost
+from .series import last_step_time, read_series, solver_cost
 from .tables import read_table
 
 QUANTITIES = ("U", "Pin", "etaFroude", "St")
@@ -85,6 +85,12 @@ def latest_time(case):
                             capture_output=True, text=True)
     words = result.stdout.split()
     return float(words[-1]) if result.returncode == 0 and words else 0.0
+
+
+def reached_time(case):
+    """How far the case's run got: its latest written time, or the time of
+    its last step where that was not written."""
+    return max(latest_time(case), last_step_time(case))
 
 
 def fresh_case(tutorial, case, refine, allrun):
@@ -131,9 +137,9 @@ def run_level(tutorial, work, refine, end_time, allrun):
                                "endTime")
     target = dictionary.scalar(control, "endTime")
     tolerance = 1e-9*max(1.0, target)
-    start = latest_time(case)
-    if start >= target - tolerance:
+    if reached_time(case) >= target - tolerance:
         return True
+    start = latest_time(case)
     solver = dictionary.word(control, "application")
     log = solver_log(case, solver)
     print("gridstudy: %s: %s from t = %g to %g, log %s"
@@ -149,7 +155,7 @@ def run_level(tutorial, work, refine, end_time, allrun):
     if done.returncode != 0:
         raise InputError(log, None, "%s failed (exit status %d)"
                          % (solver, done.returncode))
-    return latest_time(case) >= target - tolerance
+    return reached_time(case) >= target - tolerance
 
 
 def level_row(case, refine, quantities, dimension):
@@ -265,7 +271,7 @@ def finished_levels(work):
             continue
         end = dictionary.scalar(os.path.join(case, "system", "controlDict"),
                                 "endTime")
-        if latest_time(case) >= end - 1e-9*max(1.0, end):
+        if reached_time(case) >= end - 1e-9*max(1.0, end):
             found.append((float(entry[len("refine"):]), case))
     return sorted(found)
 

@@ -11,6 +11,8 @@ if that run went on past its last write, are superseded by the restart.
 
 import os
 
+import math
+
 import numpy as np
 
 from .tables import Table, read_table
@@ -89,6 +91,18 @@ def solver_cost(case, name="solverCost"):
     except FileNotFoundError:
         return 0.0, 0
     return float(table["cpuTime"].sum()), table.rows()
+
+
+def last_step_time(case, name="solverCost"):
+    """The time the run's last step reached, from the solverIterations
+    function object <name> (a run ends where no time may be written: a
+    continued run's write times off the grid of its end time); -inf if the
+    case has no such record."""
+    try:
+        table = read_series(case, name, "solverIterations.dat")
+    except FileNotFoundError:
+        return -math.inf
+    return float(table["Time"][-1]) if table.rows() else -math.inf
 
 
 def step_time(case, name="solverCost"):

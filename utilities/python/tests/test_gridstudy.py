@@ -120,6 +120,30 @@ def test_unfinished_level_is_left_out(work):
     assert math.isclose(rows[-1]["refine"], 2)
 
 
+def test_level_ended_between_write_times_is_counted(work):
+    # a continued run that reached its endTime without writing it: the
+    # latest written time is short, its last step (solverCost) is not
+    case = plant_level(work, "2.828", 64000, end=4)
+    shutil.rmtree(os.path.join(case, "4"))
+    os.makedirs(os.path.join(case, "3.9687"))
+    with open(os.path.join(case, "postProcessing", "solverCost", "0",
+                           "solverIterations.dat"), "a") as f:
+        f.write("3.99 2 20 10 10 1e-4 1 0.1\n4 2 20 10 10 1e-4 1 0.1\n")
+    gridstudy.table(work, ["U"], 2)
+    rows = read_table(os.path.join(work, gridstudy.RESULTS)).records()
+    assert math.isclose(rows[-1]["refine"], 2.828)
+    assert rows[-1]["U"] == pytest.approx(u_of(64000), rel=1e-9)
+    # one step short of endTime is not there yet
+    case = plant_level(work, "4", 128000, end=4)
+    shutil.rmtree(os.path.join(case, "4"))
+    with open(os.path.join(case, "postProcessing", "solverCost", "0",
+                           "solverIterations.dat"), "a") as f:
+        f.write("3.99 2 20 10 10 1e-4 1 0.1\n")
+    gridstudy.table(work, ["U"], 2)
+    rows = read_table(os.path.join(work, gridstudy.RESULTS)).records()
+    assert 4 not in [r["refine"] for r in rows]
+
+
 def test_every_period_on_the_three_finest_levels(work):
     # each period's U is the last one's times a factor, so still
     # factor (U0 + C h^2): order 2 and the limit factor U0 in every row
