@@ -5,7 +5,6 @@
 \*---------------------------------------------------------------------------*/
 
 #include "controlledGait.H"
-#include "cubicHermite.H"
 #include "kinematicsInput.H"
 #include "mathematicalConstants.H"
 #include "vector.H"
@@ -33,30 +32,6 @@ inputs toInputs(const vector& v, const scalar wavelength)
     return {v.x(), v.y(), v.z(), wavelength};
 }
 
-//- One input along the blend: Hermite from (v0, m0) to (v1, 0) over T
-struct blendOf
-{
-    scalar value, rate;
-};
-
-blendOf blend
-(
-    const scalar v0,
-    const scalar m0,
-    const scalar v1,
-    const scalar s,
-    const scalar T
-)
-{
-    if (s >= 1)
-    {
-        return {v1, 0};
-    }
-    const Foam::cubicHermite h(s);
-    const Foam::cubicHermite::ends e{v0, m0, v1, 0};
-    return {h.value(e, T), h.slope(e, T)};
-}
-
 }
 
 
@@ -79,10 +54,11 @@ Foam::controlledGait::controlledGait
     ),
     active_(false),
     t0_(0),
-    duration_(blendPeriods_/frequency0),
     phase0_(0),
-    start_(nominal()),
-    startRate_({0, 0, 0, 0}),
+    frequency_(frequency0),
+    amplitude_(1),
+    bias_(0),
+    wavelength_(1),
     target_(nominal()),
     wavelengthControllable_(false)
 {}
@@ -97,23 +73,11 @@ void Foam::controlledGait::blendAt
     inputs& rate
 ) const
 {
-    const scalar s = (t - t0_)/duration_;
-    const blendOf f =
-        blend(start_.frequency, startRate_.frequency, target_.frequency, s,
-            duration_);
-    const blendOf A =
-        blend(start_.amplitude, startRate_.amplitude, target_.amplitude, s,
-            duration_);
-    const blendOf b =
-        blend(start_.bias, startRate_.bias, target_.bias, s, duration_);
-    const blendOf W =
-        blend
-        (
-            start_.wavelength, startRate_.wavelength, target_.wavelength, s,
-            duration_
-        );
-    value = {f.value, A.value, b.value, W.value};
-    rate = {f.rate, A.rate, b.rate, W.rate};
+    const scalar tau = t - t0_;
+    frequency_.valueAndRate(tau, value.frequency, rate.frequency);
+    amplitude_.valueAndRate(tau, value.amplitude, rate.amplitude);
+    bias_.valueAndRate(tau, value.bias, rate.bias);
+    wavelength_.valueAndRate(tau, value.wavelength, rate.wavelength);
 }
 
 
@@ -139,28 +103,9 @@ Foam::scalar Foam::controlledGait::phase(const scalar t) const
     {
         return constant::mathematical::twoPi*frequency0_*t;
     }
-
-    // int_0^s of the Hermite basis h00, h10, h01 (h11 has zero weight)
-    const scalar T = duration_;
-    const scalar s = min((t - t0_)/T, scalar(1));
-    const scalar s2 = s*s;
-    const scalar s3 = s2*s;
-    const scalar s4 = s3*s;
-    const scalar H00 = s4/2 - s3 + s;
-    const scalar H10 = s4/4 - 2*s3/3 + s2/2;
-    const scalar H01 = -s4/2 + s3;
-
-    scalar cycles =
-        T*
-        (
-            H00*start_.frequency + T*H10*startRate_.frequency
-          + H01*target_.frequency
-        );
-    if (t - t0_ > T)
-    {
-        cycles += target_.frequency*(t - t0_ - T);
-    }
-    return phase0_ + constant::mathematical::twoPi*cycles;
+    return
+        phase0_
+      + constant::mathematical::twoPi*frequency_.integral(t - t0_);
 }
 
 
@@ -208,12 +153,28 @@ void Foam::controlledGait::setTarget(const scalar t, const inputs& target)
 
     inputs now, nowRate;
     blendAt(t, now, nowRate);
+    const scalar tau = t - t0_;
+    const scalar T = blendPeriods_/now.frequency;
+    const auto next = [&](const inputBlend& u, const scalar v0,
+        const scalar m0, const scalar v1)
+    {
+        return inputBlend(v0, m0, v1, T, u.heading(tau));
+    };
+
     phase0_ = phase(t);
     t0_ = t;
-    start_ = now;
-    startRate_ = nowRate;
+    frequency_ =
+        next(frequency_, now.frequency, nowRate.frequency, target.frequency);
+    amplitude_ =
+        next(amplitude_, now.amplitude, nowRate.amplitude, target.amplitude);
+    bias_ = next(bias_, now.bias, nowRate.bias, target.bias);
+    wavelength_ =
+        next
+        (
+            wavelength_, now.wavelength, nowRate.wavelength,
+            target.wavelength
+        );
     target_ = target;
-    duration_ = blendPeriods_/now.frequency;
     active_ = true;
 }
 
@@ -226,14 +187,31 @@ void Foam::controlledGait::writeState(Ostream& os) const
     os.beginBlock("gait");
     os.writeEntry("active", active_);
     os.writeEntry("t0", t0_);
-    os.writeEntry("duration", duration_);
+    os.writeEntry("duration", frequency_.blendTime());
     os.writeEntry("phase0", phase0_);
-    os.writeEntry("start", toVector(start_));
-    os.writeEntry("startRate", toVector(startRate_));
+    os.writeEntry
+    (
+        "start",
+        vector(frequency_.start(), amplitude_.start(), bias_.start())
+    );
+    os.writeEntry
+    (
+        "startRate",
+        vector
+        (
+            frequency_.startRate(), amplitude_.startRate(), bias_.startRate()
+        )
+    );
     os.writeEntry("target", toVector(target_));
-    os.writeEntry("startWavelength", start_.wavelength);
-    os.writeEntry("startWavelengthRate", startRate_.wavelength);
+    os.writeEntry
+    (
+        "bound",
+        vector(frequency_.bound(), amplitude_.bound(), bias_.bound())
+    );
+    os.writeEntry("startWavelength", wavelength_.start());
+    os.writeEntry("startWavelengthRate", wavelength_.startRate());
     os.writeEntry("targetWavelength", target_.wavelength);
+    os.writeEntry("boundWavelength", wavelength_.bound());
     os.endBlock();
 
     os.precision(oldPrecision);
@@ -245,15 +223,16 @@ void Foam::controlledGait::readState(const dictionary& dict)
     const dictionary& d = dict.subDict("gait");
     active_ = d.get<bool>("active");
     t0_ = d.get<scalar>("t0");
-    duration_ = d.get<scalar>("duration");
+    const scalar T = d.get<scalar>("duration");
     phase0_ = d.get<scalar>("phase0");
-    // A state without the wavelength's entries: the wavelength as given
-    start_ =
+    // A state without the wavelength's entries: the wavelength as given;
+    // without the bounds: the stop of an input moving away is not limited
+    const inputs start =
         toInputs
         (
             d.get<vector>("start"), d.getOrDefault<scalar>("startWavelength", 1)
         );
-    startRate_ =
+    const inputs rate =
         toInputs
         (
             d.get<vector>("startRate"),
@@ -264,6 +243,38 @@ void Foam::controlledGait::readState(const dictionary& dict)
         (
             d.get<vector>("target"),
             d.getOrDefault<scalar>("targetWavelength", 1)
+        );
+    const inputs unlimited
+    {
+        start.frequency + rate.frequency*T/3,
+        start.amplitude + rate.amplitude*T/3,
+        start.bias + rate.bias*T/3,
+        start.wavelength + rate.wavelength*T/3
+    };
+    const inputs bound =
+        toInputs
+        (
+            d.getOrDefault<vector>("bound", toVector(unlimited)),
+            d.getOrDefault<scalar>("boundWavelength", unlimited.wavelength)
+        );
+    frequency_ =
+        inputBlend
+        (
+            start.frequency, rate.frequency, target_.frequency, T,
+            bound.frequency
+        );
+    amplitude_ =
+        inputBlend
+        (
+            start.amplitude, rate.amplitude, target_.amplitude, T,
+            bound.amplitude
+        );
+    bias_ = inputBlend(start.bias, rate.bias, target_.bias, T, bound.bias);
+    wavelength_ =
+        inputBlend
+        (
+            start.wavelength, rate.wavelength, target_.wavelength, T,
+            bound.wavelength
         );
 }
 

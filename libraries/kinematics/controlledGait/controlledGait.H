@@ -14,15 +14,19 @@ Description
     the body wave's wavelength, 1 = as given; travellingWave only, a
     model without a body wave refuses W != 1). A controller sets new targets at
     any time; every input then moves from its current value and rate to
-    the target along a cubic Hermite (zero rate at the end) over a blend
-    time of 'blend' periods of the current frequency, so that the inputs
-    and their rates are continuous, and with them the body's position and
-    velocity. A new target during a blend starts a new blend from where the
-    last one is; the same target again changes nothing (the blend under way
-    ends as scheduled).
+    the target with zero rate at the end, over a blend time of 'blend'
+    periods of the current frequency (inputBlend: a cubic Hermite where it
+    is monotone; an input arriving fast, or moving away from the new
+    target, comes to rest without passing the target or the value it was
+    heading for), so that the inputs and their rates are continuous, and
+    with them the body's position and velocity, and an input stays within
+    the range of the targets it was given (a controller's limits bound the
+    applied input). A new target during a blend starts a new blend from
+    where the last one is; the same target again changes nothing (the
+    blend under way ends as scheduled).
 
     The phase is the integral of the frequency, phi(t) = 2 pi int_0^t f dt,
-    integrated exactly (the Hermite's antiderivative), not 2 pi f t: a
+    integrated exactly (the blend's antiderivative), not 2 pi f t: a
     frequency change does not jump the body. The kinematics evaluate the
     model at its own time tau = phi/(2 pi f0) (f0 the dictionary's
     frequency), velocities times dtau/dt = f/f0. The wavelength's rate
@@ -54,6 +58,7 @@ SourceFiles
 #define controlledGait_H
 
 #include "checkedDict.H"
+#include "inputBlend.H"
 #include "dictionary.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -95,16 +100,19 @@ private:
         //- Has a target been set
         bool active_;
 
-        //- Start time t0 and duration T of the current blend [s]
+        //- Start time t0 of the current blend [s]
         scalar t0_;
-        scalar duration_;
 
         //- Phase at t0 [rad]
         scalar phase0_;
 
-        //- Values and rates at t0, and the target
-        inputs start_;
-        inputs startRate_;
+        //- Frequency, amplitude, bias and wavelength along the blend
+        inputBlend frequency_;
+        inputBlend amplitude_;
+        inputBlend bias_;
+        inputBlend wavelength_;
+
+        //- The last target set
         inputs target_;
 
         //- Does the kinematics model have a wavelength to change
