@@ -6,7 +6,8 @@
 Description
     swimFoam's controllers: piLoop on a first-order plant against the closed
     form of the continuous loop, anti-windup, speedPI and headingPI
-    selected from dictionaries, a restart in the middle of a manoeuvre
+    selected from dictionaries, headingPI's yaw-rate term against the
+    critically damped closed form, a restart in the middle of a manoeuvre
     (gait and controller state round trip) continuing exactly, flatJson.
 \*---------------------------------------------------------------------------*/
 
@@ -187,6 +188,89 @@ TEST_CASE("headingPI: wrapped yaw error", "[control]")
     // at -170 deg the short way to 170 deg is -20 deg
     obs.yaw = -170*pi/180;
     CHECK(std::abs(c->update(obs, 0).bias + 0.5*20*pi/180) < 1e-12);
+}
+
+
+TEST_CASE("headingPI: yaw-rate feedback on a damped integrator", "[control]")
+{
+    // The yaw's period-mean response to the bias, psi'' + a psi' = K b
+    // (the form measured on the cownose ray), with b = kp e - kd psi' and
+    // ki = 0: psi'' + (a + K kd) psi' + K kp psi = K kp psi*, critically
+    // damped for (a + K kd)^2 = 4 K kp: psi = psi*(1 - (1 + w t) e^(-w t)),
+    // w = sqrt(K kp)
+    const scalar a = 1.3, K = 9, kp = 0.16, w = std::sqrt(K*kp);
+    const scalar kd = (2*w - a)/K;
+    autoPtr<swimmerKinematics> k(swimTest::model(mackerel));
+    autoPtr<swimController> c
+    (
+        controller
+        (
+            *k,
+            "type headingPI; yaw constant 20; kp " + std::to_string(kp)
+          + "; ki 0; kd " + std::to_string(kd) + "; min -1; max 1;"
+        )
+    );
+    const scalar target = 20*constant::mathematical::pi/180;
+    const scalar dt = 1e-4;
+    swimObservation obs{};
+    scalar psi = 0, r = 0, worst = 0, overshoot = 0;
+    for (label n = 0; n < 100000; ++n)
+    {
+        obs.time = n*dt;
+        obs.yaw = psi;
+        obs.yawRate = r;
+        const scalar b = c->update(obs, dt).bias;
+        // semi-implicit Euler of the plant over dt with b held
+        r = (r + dt*K*b)/(1 + a*dt);
+        psi += dt*r;
+        const scalar t = (n + 1)*dt;
+        const scalar exact = target*(1 - (1 + w*t)*std::exp(-w*t));
+        worst = max(worst, std::abs(psi - exact));
+        overshoot = max(overshoot, psi - target);
+    }
+    INFO("largest |psi - closed form| " << worst << " rad");
+    CHECK(worst < 1e-3*target);
+    CHECK(overshoot < 1e-3*target);
+
+    // Without the rate term the same kp overshoots (zeta = a/(2 w) = 0.54)
+    autoPtr<swimController> pOnly
+    (
+        controller
+        (
+            *k,
+            "type headingPI; yaw constant 20; kp " + std::to_string(kp)
+          + "; ki 0; min -1; max 1;"
+        )
+    );
+    psi = 0; r = 0; overshoot = 0;
+    for (label n = 0; n < 100000; ++n)
+    {
+        obs.time = n*dt;
+        obs.yaw = psi;
+        obs.yawRate = r;
+        const scalar b = pOnly->update(obs, dt).bias;
+        r = (r + dt*K*b)/(1 + a*dt);
+        psi += dt*r;
+        overshoot = max(overshoot, psi - target);
+    }
+    CHECK(overshoot > 0.1*target);
+
+    // kd of the wrong sign is a named error
+    CHECK
+    (
+        swimTest::fatalMessage
+        (
+            [&]
+            {
+                controller
+                (
+                    *k,
+                    "type headingPI; yaw constant 20; kp 0.2; ki 0; kd -0.1;"
+                    "min -1; max 1;"
+                );
+            }
+        ).find("Keyword 'kd' -0.1") != std::string::npos
+    );
 }
 
 

@@ -29,7 +29,8 @@ void Foam::controlHistory::open()
     (
         const char* column :
         {
-            "speed [m/s]", "yaw [rad]", "frequency [Hz]", "amplitude",
+            "speed [m/s]", "yaw [rad]", "yawRate [rad/s]", "frequency [Hz]",
+            "amplitude",
             "bias", "wavelength", "targetFrequency [Hz]", "targetAmplitude",
             "targetBias", "targetWavelength"
         }
@@ -81,6 +82,7 @@ void Foam::controlHistory::write
         << tab << setw(w) << reference
         << tab << setw(w) << obs.speed
         << tab << setw(w) << obs.yaw
+        << tab << setw(w) << obs.yawRate
         << tab << setw(w) << obs.gait.frequency
         << tab << setw(w) << obs.gait.amplitude
         << tab << setw(w) << obs.gait.bias

@@ -14,9 +14,9 @@ Description
 
     with the columns (units in brackets)
 
-        time [s]  <reference>  speed [m/s]  yaw [rad]  frequency [Hz]
-        amplitude  bias  wavelength  targetFrequency [Hz]  targetAmplitude
-        targetBias  targetWavelength
+        time [s]  <reference>  speed [m/s]  yaw [rad]  yawRate [rad/s]
+        frequency [Hz]  amplitude  bias  wavelength  targetFrequency [Hz]
+        targetAmplitude  targetBias  targetWavelength
 
     the reference being what the controller holds the swimmer to (its
     target speed, yaw, ...), the gait inputs those applied at the decision

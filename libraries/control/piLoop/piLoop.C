@@ -67,9 +67,14 @@ Foam::piLoop::piLoop(const checkedDict& dict, const scalar u0)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::piLoop::update(const scalar e, const scalar dt)
+Foam::scalar Foam::piLoop::update
+(
+    const scalar e,
+    const scalar dt,
+    const scalar feed
+)
 {
-    const scalar unclamped = u0_ + kp_*e + integral_;
+    const scalar unclamped = u0_ + kp_*e + integral_ + feed;
     const scalar u = Foam::min(Foam::max(unclamped, min_), max_);
 
     // Conditional integration: no integration that drives a saturated

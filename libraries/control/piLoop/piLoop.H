@@ -10,14 +10,15 @@ Description
     A proportional-integral law with output limits and anti-windup, the
     core of swimFoam's controllers (speedPI, headingPI):
 
-        u_n = clamp(u0 + kp e_n + I_n, min, max)
+        u_n = clamp(u0 + kp e_n + I_n + f_n, min, max)
         I_n+1 = I_n + ki e_n dt_n          unless u_n is saturated and e_n
                                            drives it further out
 
     (anti-windup by conditional integration: while the output is held at a
     limit the integral stops growing, so the output leaves the limit as
-    soon as the error changes sign). With the limits out of reach, the law
-    is the forward-Euler PI: on a first-order plant it converges to the
+    soon as the error changes sign). f_n is an optional term a controller
+    adds inside the limits (headingPI's yaw-rate feedback), 0 otherwise.
+    With the limits out of reach, the law is the forward-Euler PI: on a first-order plant it converges to the
     continuous closed loop as dt -> 0.
 
     The integral I is the state: writeState and readState carry it over a
@@ -91,8 +92,9 @@ public:
     // Member Functions
 
         //- Output for error e over the decision step dt (> 0), advancing
-        //  the integral
-        scalar update(const scalar e, const scalar dt);
+        //  the integral; feed: a term added inside the limits (a rate
+        //  feedback), 0 for the PI law
+        scalar update(const scalar e, const scalar dt, const scalar feed = 0);
 
         //- The integral term
         scalar integral() const

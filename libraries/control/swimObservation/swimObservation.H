@@ -78,8 +78,10 @@ struct swimObservation
     //  (empty for a mesh's one swimmer)
     HashTable<point> school;
 
-    //- Yaw angle [rad]
+    //- Yaw angle [rad] and its rate (the angular velocity about the
+    //  vertical axis) [rad/s]
     scalar yaw;
+    scalar yawRate;
 
     //- Fluid force [N] and its moment about the global origin [N m]
     vector force;

@@ -144,6 +144,7 @@ Foam::swimObservation Foam::swimmer::observation
     obs.distance = body_->position();
     obs.speed = body_->speed();
     obs.yaw = atan2(rl & (up ^ l), rl & l);
+    obs.yawRate = body_->angularVelocity() & up;
     obs.force = forces_ ? forces_->total() : Zero;
     obs.moment = forces_ ? forces_->moment() : Zero;
     obs.gait = kinematics_->gait().values(t);

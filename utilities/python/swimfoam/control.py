@@ -15,6 +15,8 @@ observation (OBSERVATION_KEYS, SI units, lab frame)
     position        [m] the body's translation from its initial placement
     distance, speed [m], [m/s] along the swimming direction
     yaw             [rad] rotation about the kinematics' vertical axis
+    yawRate         [rad/s] the angular velocity about that axis (0 unless
+                    the body is sixDoF)
     force, moment   [N], [N m] the fluid's on the body (moment about the
                     origin)
     inputPower      [W] P_in = -int t.v_def dS over the body patches
@@ -53,6 +55,7 @@ CONTROLLER = "swimmerMotionCoeffs/controller"
 
 #: The keys of every observation (sensors add x.<name>, p.<name>, U.<name>)
 OBSERVATION_KEYS = ("time", "dt", "position", "distance", "speed", "yaw",
+                    "yawRate",
                     "force", "moment", "inputPower", "frequency",
                     "amplitude", "bias", "wavelength")
 

@@ -46,6 +46,7 @@ Foam::flatJson observationMessage
     msg.set("distance", obs.distance);
     msg.set("speed", obs.speed);
     msg.set("yaw", obs.yaw);
+    msg.set("yawRate", obs.yawRate);
     msg.set("force", components(obs.force));
     msg.set("moment", components(obs.moment));
     msg.set("frequency", obs.gait.frequency);

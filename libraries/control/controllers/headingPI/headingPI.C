@@ -31,8 +31,19 @@ Foam::swimControllers::headingPI::headingPI
 )
 :
     piController(dict, gait, gait.nominal().bias),
-    yaw_(dict.function1<scalar>("yaw"))
-{}
+    yaw_(dict.function1<scalar>("yaw")),
+    kd_(dict.getOrDefault<scalar>("kd", 0))
+{
+    const scalar kp = dict.get<scalar>("kp");
+    if (!std::isfinite(kd_) || kd_*kp < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Keyword 'kd' " << kd_ << " in dictionary " << dict.name()
+            << ": needs the sign of 'kp' (" << kp << ") or 0 (the rate"
+            << " term opposes the turn the gains drive)"
+            << exit(FatalIOError);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -59,7 +70,7 @@ Foam::controlledGait::inputs Foam::swimControllers::headingPI::update
     const scalar e = wrap(degToRad(yaw_->value(obs.time)) - obs.yaw);
 
     controlledGait::inputs target = gait_.target();
-    target.bias = pi_.update(e, dt);
+    target.bias = pi_.update(e, dt, -kd_*obs.yawRate);
     return target;
 }
 

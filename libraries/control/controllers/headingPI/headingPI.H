@@ -10,9 +10,15 @@ Description
     Holds a swimmer's yaw (its rotation about the kinematics' vertical axis,
     swimObservation) to a target psi*(t) (any Function1 of time, degrees)
     by the gait's turning bias b, with a PI law (piLoop: gains, limits,
-    anti-windup):
+    anti-windup) and an optional yaw-rate feedback kd:
 
-        e = wrap(psi*(t) - psi) in (-pi, pi],   b = clamp(kp e + I, min, max)
+        e = wrap(psi*(t) - psi) in (-pi, pi],
+        b = clamp(kp e + I - kd r, min, max)
+
+    r the body's yaw rate (its angular velocity about the vertical axis).
+    The rate term damps the turn (the yaw responds to the bias like a
+    damped integrator, the PI law alone overshoots); it acts on the measured
+    rate, not the error's, so a step of the command does not kick the bias.
 
     Needs a body free to yaw: sixDoF with planar constraints. Which sign of
     b turns the swimmer which way depends on the model: give the gains the
@@ -32,6 +38,8 @@ Usage
         yaw         constant 30;        // psi*(t) [deg]
         kp          -2;                 // [1/rad]
         ki          -0.5;               // [1/(rad s)], the sign of kp
+        kd          -0.3;               // optional [s/rad], the sign of
+                                        // kp, default 0
         min         -0.5;               // bias limits
         max         0.5;
         interval    0;                  // optional, see swimController
@@ -65,6 +73,9 @@ class headingPI
 
         //- Target yaw psi*(t) [deg]
         autoPtr<Function1<scalar>> yaw_;
+
+        //- Yaw-rate gain [s/rad]
+        scalar kd_;
 
 
 public:

@@ -141,6 +141,13 @@ public:
             return tensor::I;
         }
 
+        //- Angular velocity in the global frame [rad/s] (zero for a body
+        //  that does not rotate)
+        virtual vector angularVelocity() const
+        {
+            return Zero;
+        }
+
         //- Carry points of the body at its initial placement to its
         //  current placement (a translation by displacement() unless the
         //  body rotates)

@@ -153,6 +153,12 @@ Foam::tensor Foam::bodyMotions::sixDoFBody::rotation() const
 }
 
 
+Foam::vector Foam::bodyMotions::sixDoFBody::angularVelocity() const
+{
+    return motion_->omega();
+}
+
+
 void Foam::bodyMotions::sixDoFBody::place(pointField& points) const
 {
     points = motion_->transform(points);

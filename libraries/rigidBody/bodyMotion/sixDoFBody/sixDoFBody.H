@@ -153,6 +153,9 @@ public:
 
         virtual tensor rotation() const;
 
+        //- sixDoFRigidBodyMotion's angular velocity
+        virtual vector angularVelocity() const;
+
         virtual void place(pointField& points) const;
 
         virtual void update
