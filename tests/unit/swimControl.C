@@ -212,22 +212,31 @@ TEST_CASE("headingPI: yaw-rate feedback on a damped integrator", "[control]")
     );
     const scalar target = 20*constant::mathematical::pi/180;
     const scalar dt = 1e-4;
-    swimObservation obs{};
-    scalar psi = 0, r = 0, worst = 0, overshoot = 0;
-    for (label n = 0; n < 100000; ++n)
+
+    // 10 s of the plant under a controller: the largest difference from
+    // the closed form and the largest overshoot
+    auto respond = [&](swimController& ctrl)
     {
-        obs.time = n*dt;
-        obs.yaw = psi;
-        obs.yawRate = r;
-        const scalar b = c->update(obs, dt).bias;
-        // semi-implicit Euler of the plant over dt with b held
-        r = (r + dt*K*b)/(1 + a*dt);
-        psi += dt*r;
-        const scalar t = (n + 1)*dt;
-        const scalar exact = target*(1 - (1 + w*t)*std::exp(-w*t));
-        worst = max(worst, std::abs(psi - exact));
-        overshoot = max(overshoot, psi - target);
-    }
+        swimObservation obs{};
+        scalar psi = 0, r = 0, worst = 0, overshoot = 0;
+        for (label n = 0; n < 100000; ++n)
+        {
+            obs.time = n*dt;
+            obs.yaw = psi;
+            obs.yawRate = r;
+            const scalar b = ctrl.update(obs, dt).bias;
+            // semi-implicit Euler of the plant over dt with b held
+            r = (r + dt*K*b)/(1 + a*dt);
+            psi += dt*r;
+            const scalar t = (n + 1)*dt;
+            const scalar exact = target*(1 - (1 + w*t)*std::exp(-w*t));
+            worst = max(worst, std::abs(psi - exact));
+            overshoot = max(overshoot, psi - target);
+        }
+        return std::make_pair(worst, overshoot);
+    };
+
+    const auto [worst, overshoot] = respond(*c);
     INFO("largest |psi - closed form| " << worst << " rad");
     CHECK(worst < 1e-3*target);
     CHECK(overshoot < 1e-3*target);
@@ -242,18 +251,7 @@ TEST_CASE("headingPI: yaw-rate feedback on a damped integrator", "[control]")
           + "; ki 0; min -1; max 1;"
         )
     );
-    psi = 0; r = 0; overshoot = 0;
-    for (label n = 0; n < 100000; ++n)
-    {
-        obs.time = n*dt;
-        obs.yaw = psi;
-        obs.yawRate = r;
-        const scalar b = pOnly->update(obs, dt).bias;
-        r = (r + dt*K*b)/(1 + a*dt);
-        psi += dt*r;
-        overshoot = max(overshoot, psi - target);
-    }
-    CHECK(overshoot > 0.1*target);
+    CHECK(respond(*pOnly).second > 0.1*target);
 
     // kd of the wrong sign is a named error
     CHECK
