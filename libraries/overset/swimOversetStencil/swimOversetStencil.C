@@ -1086,7 +1086,8 @@ Foam::swimOversetStencil::swapNeighbours(const globalIndex& gi) const
     syncTools::swapBoundaryCellList(mesh_, nbr.globalIds, nbr.ids);
     syncTools::swapBoundaryCellList(mesh_, mesh_.cellCentres(), nbr.centres);
 
-    // Across processor faces: HOLE for every cell a stencil leaves out
+    // Across processor faces: HOLE for every cell that may not be a donor
+    // cell
     labelList stencilTypes(cellTypes_);
     forAll(stencilTypes, celli)
     {
@@ -1100,7 +1101,7 @@ Foam::swimOversetStencil::swapNeighbours(const globalIndex& gi) const
 }
 
 
-bool Foam::swimOversetStencil::inStencilAcross
+bool Foam::swimOversetStencil::solvedAcross
 (
     const label facei,
     const neighbourCells& nbr
@@ -1111,7 +1112,7 @@ bool Foam::swimOversetStencil::inStencilAcross
         (
             mesh_.boundaryMesh()[mesh_.boundaryMesh().whichPatch(facei)]
         )
-     && nbr.types[facei - mesh_.nInternalFaces()] != HOLE;
+     && nbr.types[facei - mesh_.nInternalFaces()] == CALCULATED;
 }
 
 
@@ -1132,12 +1133,12 @@ bool Foam::swimOversetStencil::canDonate
         if (mesh_.isInternalFace(facei))
         {
             const label cellj = own[facei] == celli ? nei[facei] : own[facei];
-            if (inStencil(cellj))
+            if (solved(cellj))
             {
                 return true;
             }
         }
-        else if (inStencilAcross(facei, nbr))
+        else if (solvedAcross(facei, nbr))
         {
             return true;
         }
@@ -1425,13 +1426,13 @@ void Foam::swimOversetStencil::buildStencils
                 {
                     const label cellj =
                         own[facei] == celli ? nei[facei] : own[facei];
-                    if (inStencil(cellj))
+                    if (solved(cellj))
                     {
                         id.append(nbr.globalIds[cellj]);
                         pt.append(C[cellj]);
                     }
                 }
-                else if (inStencilAcross(facei, nbr))
+                else if (solvedAcross(facei, nbr))
                 {
                     const label bFacei = facei - mesh_.nInternalFaces();
                     id.append(nbr.ids[bFacei]);

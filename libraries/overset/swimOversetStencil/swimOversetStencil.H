@@ -42,8 +42,10 @@ Description
       cell before an acceptor or a hole (overlapping blocks' fringes do not
       interpolate from each other), then finer, then nearer, then the
       smaller centre coordinates.
-    - Stencil: the donor cell and its face neighbours that are neither
-      holes nor cells that were holes at the start of the step;
+    - Stencil: the donor cell (neither a hole nor a cell that was a hole
+      at the start of the step) and its solved face neighbours (no other
+      acceptor: an explicit interpolation, of nut or of the old-time
+      fields, reads an acceptor's value from before the interpolation);
       weights by leastSquaresDonorWeights (exact for linear fields, inverse
       distance where the fit is ill-conditioned).
     - An acceptor without a donor (orphan) is counted and located in the
@@ -255,7 +257,7 @@ private:
             labelList ids;
 
             //- Per boundary face: the type of the cell across it (HOLE for
-            //  every cell a stencil leaves out)
+            //  every cell that may not be a donor cell)
             labelList types;
 
             //- Per boundary face: the centre of the cell across it
@@ -350,11 +352,20 @@ private:
             const pointField& points
         ) const;
 
-        //- May the cell be in a donor stencil? (neither a hole nor a cell
-        //  that was a hole at the start of the step)
+        //- May the cell be a donor stencil's donor cell? (neither a hole
+        //  nor a cell that was a hole at the start of the step)
         bool inStencil(const label celli) const
         {
             return cellTypes_[celli] != HOLE && !uncovered_.test(celli);
+        }
+
+        //- May the cell join a donor cell's stencil as its face neighbour?
+        //  (a solved cell: an explicit interpolation, of nut or of the
+        //  old-time fields, reads an acceptor's value from before the
+        //  interpolation, not its interpolated one)
+        bool solved(const label celli) const
+        {
+            return cellTypes_[celli] == CALCULATED;
         }
         void addLayers();
 
@@ -417,15 +428,16 @@ private:
         neighbourCells swapNeighbours(const globalIndex& gi) const;
 
         //- Is the cell across a boundary face a processor neighbour that
-        //  may be in a donor stencil?
-        bool inStencilAcross
+        //  may join a donor cell's stencil (solved)?
+        bool solvedAcross
         (
             const label facei,
             const neighbourCells& nbr
         ) const;
 
-        //- May a donor cell donate: it, or one of its face neighbours, may
-        //  be in a stencil (a hole cell donates through its neighbours)
+        //- May a donor cell donate: it may be in a stencil, or one of its
+        //  face neighbours is solved (a hole cell donates through its
+        //  neighbours)
         bool canDonate(const label celli, const neighbourCells& nbr) const;
 
         //- Search phase: takes every processor's acceptors; sends each
@@ -470,7 +482,7 @@ private:
         );
 
         //- Exchange phase: takes the best donors; each donor processor
-        //  builds the stencils (donor cell and face neighbours in a stencil,
+        //  builds the stencils (donor cell and its solved face neighbours,
         //  global cells and centres) and sends them back in stencilBufs
         //  (finished)
         void buildStencils
