@@ -114,7 +114,9 @@ pass "body state finite; ray surface = closed-form fin deformation + surge displ
 # Every acceptor has donors, and the acceptors' values do not feed back on
 # themselves through other acceptors: the spectral radius of the weights
 # from acceptors to acceptors (absolute values) is well below 1 (1.1 with
-# all those cells holes: the linear solvers diverge)
+# all those cells holes: the linear solvers diverge; 0.15 when a stencil's
+# face neighbours could be acceptors, 0 now), and no stencil holds an
+# acceptor but its donor cell
 run postProcess -func writeCellCentres -time "$end"
 "$SWIMFOAM_PYTHON" - "$end" <<'PY' || fail "overset cell types wrong on the ray's block"
 import sys, numpy as np, foamio, stencilio, swimfoam
@@ -182,10 +184,17 @@ x = np.ones(len(st))
 for _ in range(200):
     y = M @ x
     gain = np.linalg.norm(y)/np.linalg.norm(x)
-    x = y/max(np.linalg.norm(y), 1e-300)
+    if not gain > 0:
+        break  # no chain of acceptor donors returns: the radius is 0
+    x = y/np.linalg.norm(y)
+# A stencil's face neighbours are solved cells: an acceptor among its donors
+# is only its donor cell (an explicit interpolation, of nut, reads an
+# acceptor's value from before the interpolation)
+nAcceptorDonors = max(sum(1 for c, w in s if c in index) for s in st.values())
 print(f"acceptors {acc.size}, each with donors ({min(len(d) for d in st.values())}-{max(len(d) for d in st.values())}), "
-      f"{int((M.sum(axis=1) > 0).sum())} with acceptor donors; gain of the acceptor-to-acceptor weights {gain:.3g}")
-assert gain < 0.5
+      f"{int((M.sum(axis=1) > 0).sum())} with acceptor donors, at most {nAcceptorDonors} in one stencil; "
+      f"gain of the acceptor-to-acceptor weights {gain:.3g}")
+assert gain < 0.5 and nAcceptorDonors <= 1
 PY
 pass "ray's default block: holes inside the ray or on its surface, no acceptor loops"
 

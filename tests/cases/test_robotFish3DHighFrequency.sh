@@ -3,7 +3,11 @@
 # tutorial's own settings, to t = 0.2 s: with linearUpwind for k and epsilon
 # this run blew up in one step at t = 0.149 s (epsilon undershot to about
 # zero in one cell of the overlap and nut = Cmu k^2/epsilon jumped from
-# 1e-4 to 1e7 m^2/s; robotFish3D README, "Schemes"). The eddy viscosity of
+# 1e-4 to 1e7 m^2/s; robotFish3D README, "Schemes"); with the fin's surface
+# cells holes (the default) and acceptors among a stencil's face neighbours,
+# a fringe acceptor took 0.24 of a background acceptor's nut = Cmu k^2/epsilon
+# with its interpolated epsilon at epsilonMin: 9.6e5 m^2/s (doc/overset.md,
+# "Surface holes on the robot fish"). The eddy viscosity of
 # every step must stay below what the flow can carry, the tail's velocity
 # amplitude times the body length; the Courant number at the time step's
 # control (maxCo, within its 20 % growth a step); the body's acceleration
