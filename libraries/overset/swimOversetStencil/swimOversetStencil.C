@@ -1101,7 +1101,7 @@ Foam::swimOversetStencil::swapNeighbours(const globalIndex& gi) const
 }
 
 
-bool Foam::swimOversetStencil::solvedAcross
+bool Foam::swimOversetStencil::inStencilAcross
 (
     const label facei,
     const neighbourCells& nbr
@@ -1112,6 +1112,18 @@ bool Foam::swimOversetStencil::solvedAcross
         (
             mesh_.boundaryMesh()[mesh_.boundaryMesh().whichPatch(facei)]
         )
+     && nbr.types[facei - mesh_.nInternalFaces()] != HOLE;
+}
+
+
+bool Foam::swimOversetStencil::solvedAcross
+(
+    const label facei,
+    const neighbourCells& nbr
+) const
+{
+    return
+        inStencilAcross(facei, nbr)
      && nbr.types[facei - mesh_.nInternalFaces()] == CALCULATED;
 }
 
@@ -1133,12 +1145,12 @@ bool Foam::swimOversetStencil::canDonate
         if (mesh_.isInternalFace(facei))
         {
             const label cellj = own[facei] == celli ? nei[facei] : own[facei];
-            if (solved(cellj))
+            if (inStencil(cellj))
             {
                 return true;
             }
         }
-        else if (solvedAcross(facei, nbr))
+        else if (inStencilAcross(facei, nbr))
         {
             return true;
         }
@@ -1420,24 +1432,42 @@ void Foam::swimOversetStencil::buildStencils
                 id.append(nbr.globalIds[celli]);
                 pt.append(C[celli]);
             }
-            for (const label facei : mesh_.cells()[celli])
+            // The solved face neighbours; where there are none and the
+            // donor cell does not solve either (a fringe over a fringe,
+            // as a block leaves its background), the other face
+            // neighbours that may be in a stencil
+            auto addNeighbours = [&](const bool solvedOnly)
             {
-                if (mesh_.isInternalFace(facei))
+                for (const label facei : mesh_.cells()[celli])
                 {
-                    const label cellj =
-                        own[facei] == celli ? nei[facei] : own[facei];
-                    if (solved(cellj))
+                    if (mesh_.isInternalFace(facei))
                     {
-                        id.append(nbr.globalIds[cellj]);
-                        pt.append(C[cellj]);
+                        const label cellj =
+                            own[facei] == celli ? nei[facei] : own[facei];
+                        if (solvedOnly ? solved(cellj) : inStencil(cellj))
+                        {
+                            id.append(nbr.globalIds[cellj]);
+                            pt.append(C[cellj]);
+                        }
+                    }
+                    else if
+                    (
+                        solvedOnly
+                      ? solvedAcross(facei, nbr)
+                      : inStencilAcross(facei, nbr)
+                    )
+                    {
+                        const label bFacei = facei - mesh_.nInternalFaces();
+                        id.append(nbr.ids[bFacei]);
+                        pt.append(nbr.centres[bFacei]);
                     }
                 }
-                else if (solvedAcross(facei, nbr))
-                {
-                    const label bFacei = facei - mesh_.nInternalFaces();
-                    id.append(nbr.ids[bFacei]);
-                    pt.append(nbr.centres[bFacei]);
-                }
+            };
+            const label nDonorCell = id.size();
+            addNeighbours(true);
+            if (!solved(celli) && id.size() == nDonorCell)
+            {
+                addNeighbours(false);
             }
             ids[i].transfer(id);
             pts[i].transfer(pt);
@@ -1667,11 +1697,16 @@ void Foam::swimOversetStencil::calculate()
     }
     stats.nSurfaceAcceptors =
         returnReduce(label(surfaceAcceptors_.count()), sumOp<label>());
-    const neighbourCells& nbr = *nbrPtr;
     addProfiling(donors, "swimOverset::stencils");
 
-    // 4. Orphans
+    // 4. Orphans (solved as ordinary cells with stopOnOrphans false: they
+    // may join stencils, seen so across processor faces too)
     stats.nOrphans = handleOrphans(acceptors, best);
+    if (stats.nOrphans)
+    {
+        nbrPtr.reset(new neighbourCells(swapNeighbours(gi)));
+    }
+    const neighbourCells& nbr = *nbrPtr;
 
     // 5. The donor processors build the stencils
     PstreamBuffers stencilBufs(Pstream::commsTypes::nonBlocking);

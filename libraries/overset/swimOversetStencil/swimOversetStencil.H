@@ -46,6 +46,8 @@ Description
       at the start of the step) and its solved face neighbours (no other
       acceptor: an explicit interpolation, of nut or of the old-time
       fields, reads an acceptor's value from before the interpolation);
+      where none is solved, donor cell included (a fringe over a fringe),
+      its face neighbours that are neither holes nor were holes;
       weights by leastSquaresDonorWeights (exact for linear fields, inverse
       distance where the fit is ill-conditioned).
     - An acceptor without a donor (orphan) is counted and located in the
@@ -359,8 +361,8 @@ private:
             return cellTypes_[celli] != HOLE && !uncovered_.test(celli);
         }
 
-        //- May the cell join a donor cell's stencil as its face neighbour?
-        //  (a solved cell: an explicit interpolation, of nut or of the
+        //- Is the cell solved? (a donor cell's stencil takes its solved
+        //  face neighbours: an explicit interpolation, of nut or of the
         //  old-time fields, reads an acceptor's value from before the
         //  interpolation, not its interpolated one)
         bool solved(const label celli) const
@@ -428,16 +430,23 @@ private:
         neighbourCells swapNeighbours(const globalIndex& gi) const;
 
         //- Is the cell across a boundary face a processor neighbour that
-        //  may join a donor cell's stencil (solved)?
+        //  may be in a donor stencil?
+        bool inStencilAcross
+        (
+            const label facei,
+            const neighbourCells& nbr
+        ) const;
+
+        //- Is the cell across a boundary face a processor neighbour that
+        //  is solved?
         bool solvedAcross
         (
             const label facei,
             const neighbourCells& nbr
         ) const;
 
-        //- May a donor cell donate: it may be in a stencil, or one of its
-        //  face neighbours is solved (a hole cell donates through its
-        //  neighbours)
+        //- May a donor cell donate: it, or one of its face neighbours, may
+        //  be in a stencil (a hole cell donates through its neighbours)
         bool canDonate(const label celli, const neighbourCells& nbr) const;
 
         //- Search phase: takes every processor's acceptors; sends each
@@ -483,6 +492,7 @@ private:
 
         //- Exchange phase: takes the best donors; each donor processor
         //  builds the stencils (donor cell and its solved face neighbours,
+        //  or where none solves its other neighbours in a stencil,
         //  global cells and centres) and sends them back in stencilBufs
         //  (finished)
         void buildStencils
