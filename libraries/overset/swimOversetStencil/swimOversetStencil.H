@@ -364,10 +364,11 @@ private:
         //- Is the cell solved? (a donor cell's stencil takes its solved
         //  face neighbours: an explicit interpolation, of nut or of the
         //  old-time fields, reads an acceptor's value from before the
-        //  interpolation, not its interpolated one)
+        //  interpolation, not its interpolated one; and never a cell that
+        //  was a hole at the start of the step, as across processor faces)
         bool solved(const label celli) const
         {
-            return cellTypes_[celli] == CALCULATED;
+            return cellTypes_[celli] == CALCULATED && inStencil(celli);
         }
         void addLayers();
 
