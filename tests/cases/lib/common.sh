@@ -69,13 +69,14 @@ setControl() {
     done
 }
 
-# convergedSolvers TOL : p, pFinal, pcorr and U solved to the absolute
-# tolerance TOL with no relative one (restart and decomposition comparisons
-# to round-off)
+# convergedSolvers TOL [UENTRY] : p, pFinal, pcorr and U solved to the
+# absolute tolerance TOL with no relative one (restart and decomposition
+# comparisons to round-off); UENTRY the velocity solvers' entry of
+# system/fvSolution, default U.* (a RANS case's may hold k and epsilon too)
 convergedSolvers() {
     local e
     for e in p/tolerance:$1 p/relTol:0 pFinal/tolerance:$1 pFinal/relTol:0 \
-             pcorr.\*/tolerance:$1 U.\*/tolerance:$1; do
+             pcorr.\*/tolerance:$1 "${2:-U.*}/tolerance:$1"; do
         setEntry system/fvSolution "solvers/${e%%:*}" "${e#*:}"
     done
 }
