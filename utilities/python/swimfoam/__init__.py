@@ -12,7 +12,8 @@
                 of a restarted run (postProcessing/<name>/<t>/<file>); a
                 run's processor time and steps, its mean step time
                 (solverIterations)
-    dictionary  entries of OpenFOAM dictionaries read by foamDictionary
+    dictionary  entries of OpenFOAM dictionaries read by foamDictionary; a
+                school case's swimmers (school_swimmers)
     kinematics  a case's kinematics as the solver reads them (frequency
                 given or from the Strouhal number)
     cycles      time means over full kinematic periods
@@ -49,8 +50,9 @@ etc/bashrc puts utilities/python on PYTHONPATH.
 from .tables import (Table, read_table, write_table, read_csv,
                      read_quantities, header_vector, read_field_min_max)
 from .series import (segments, join, read_series, body_history, solver_cost,
-                     step_time)
-from .dictionary import Dictionary, foam_dictionary, value, scalar, vector, word
+                     step_time, performance_name, performance_history)
+from .dictionary import (Dictionary, foam_dictionary, value, scalar, vector, word,
+                         school_swimmers)
 from .kinematics import frequency
 from .cycles import mean_over, period_means, step_noise, trailing_means
 from .response import command_segments, settling_time, overshoot, step_response
@@ -64,8 +66,10 @@ __all__ = [
     "Table", "read_table", "read_csv", "read_quantities", "header_vector",
     "read_field_min_max",
     "segments", "join", "read_series", "body_history", "solver_cost",
-    "step_time", "write_table", "mesh_cells", "read_header",
+    "step_time", "performance_name", "performance_history", "write_table",
+    "mesh_cells", "read_header",
     "Dictionary", "foam_dictionary", "value", "scalar", "vector", "word",
+    "school_swimmers",
     "frequency",
     "mean_over", "period_means", "step_noise", "trailing_means", "read_vector_list",
     "read_scalar_list", "read_label_list", "read_face_list",

@@ -9,6 +9,7 @@ value the solver sees. Entries are scoped "a/b/c". It needs OpenFOAM's
 environment (etc/bashrc).
 """
 
+import os
 import shutil
 import subprocess
 
@@ -96,6 +97,22 @@ def keywords(path, entry=None):
     args = ["-keywords"] + (["-entry", entry] if entry else [])
     words = foam_dictionary(path, *args).split()
     return words if entry else [w for w in words if w != "FoamFile"]
+
+
+def school_swimmers(case):
+    """The swimmers of a school case (the keywords of swimmerMotionCoeffs/
+    swimmers in constant/dynamicMeshDict), read in the case's directory:
+    its dictionaries may include files by $FOAM_CASE."""
+    here, pwd = os.getcwd(), os.environ.get("PWD")
+    os.chdir(case)
+    os.environ["PWD"] = os.getcwd()
+    try:
+        return keywords(os.path.join("constant", "dynamicMeshDict"),
+                        "swimmerMotionCoeffs/swimmers")
+    finally:
+        os.chdir(here)
+        if pwd is not None:
+            os.environ["PWD"] = pwd
 
 
 def found(path, entry):

@@ -81,6 +81,23 @@ def body_history(case, swimmer=None):
     return read_series(case, name, "body.dat")
 
 
+def performance_name(swimmer=None):
+    """The swimmingPerformance function object's name: swimPerf of a case's
+    one swimmer, swimPerf<Swimmer> of a school's swimmer (the schools/
+    tutorials' convention: swimPerfLeader)."""
+    return "swimPerf" if swimmer is None else "swimPerf" + swimmer[:1].upper() + swimmer[1:]
+
+
+def performance_history(case, swimmer=None):
+    """(steps, cycles): the swimmingPerformance tables of the case's one
+    swimmer, or of the named swimmer of a school (performance_name), per
+    time step (swimmingPerformance.dat) and per period (cycles.dat), each
+    joined over restarts."""
+    name = performance_name(swimmer)
+    return (read_series(case, name, "swimmingPerformance.dat"),
+            read_series(case, name, "cycles.dat"))
+
+
 def solver_cost(case, name="solverCost"):
     """(processor seconds of the master rank, time steps) of the run, from
     the solverIterations function object <name> (one row per time step,

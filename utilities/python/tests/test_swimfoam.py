@@ -686,3 +686,26 @@ def test_stl_parts_and_orientation():
     assert not swimfoam.consistently_oriented(flipped)
     # open (a face missing): its boundary edges walked one way only
     assert not swimfoam.consistently_oriented(tet[:3])
+
+
+def test_school_performance_history_per_swimmer(tmp_path):
+    # a school's swimPerf<Swimmer> per step and per period, joined over a
+    # restart; a case's one swimmer's is swimPerf
+    case = str(tmp_path)
+    assert swimfoam.performance_name() == "swimPerf"
+    assert swimfoam.performance_name("follower") == "swimPerfFollower"
+    base = os.path.join(case, "postProcessing", "swimPerfFollower")
+    for start, times in (("0", [0.0, 0.5, 1.0, 1.5]), ("1", [1.5, 2.0])):
+        os.makedirs(os.path.join(base, start))
+        with open(os.path.join(base, start, "swimmingPerformance.dat"), "w") as f:
+            f.write("# time U Pin\n" + "".join(f"{t} {2*t} {3*t}\n" for t in times))
+        with open(os.path.join(base, start, "cycles.dat"), "w") as f:
+            f.write("# cycle tStart tEnd U\n"
+                    + "".join(f"{int(t) - 1} {t - 1} {t} {t}\n"
+                              for t in times if t == int(t) and t > 0))
+    steps, cycles = swimfoam.performance_history(case, "follower")
+    np.testing.assert_allclose(steps["time"], [0, 0.5, 1, 1.5, 2])
+    np.testing.assert_allclose(steps["Pin"], 3*steps["time"])
+    np.testing.assert_allclose(cycles["tEnd"], [1, 2])
+    with pytest.raises(FileNotFoundError, match="swimPerfLeader"):
+        swimfoam.performance_history(case, "leader")
