@@ -96,6 +96,12 @@ public:
         //  feedback), 0 for the PI law
         scalar update(const scalar e, const scalar dt, const scalar feed = 0);
 
+        //- The proportional gain
+        scalar kp() const
+        {
+            return kp_;
+        }
+
         //- The integral term
         scalar integral() const
         {

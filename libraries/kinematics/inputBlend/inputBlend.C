@@ -57,40 +57,36 @@ Foam::inputBlend::inputBlend
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::inputBlend::approach
-(
-    const scalar tau,
-    scalar& value,
-    scalar& rate,
-    scalar& integral
-) const
+Foam::inputBlend::sample Foam::inputBlend::approach(const scalar tau) const
 {
-    // The approach starts at rest after a stop piece, else at (v0, m0)
-    const scalar a = stopTime_ > 0 ? stopValue_ : v0_;
+    // The approach starts at rest after a stop piece, else at (v0, m0);
+    // stopValue_ is v0 without a stop piece
+    const scalar a = stopValue_;
     const scalar m = stopTime_ > 0 ? 0 : m0_;
     const scalar s = std::min(tau/T_, scalar(1));
 
+    sample p;
     if (power_ > 0)
     {
         const scalar k = power_;
         const scalar d = v1_ - a;
         const scalar r = 1 - s;
-        value = a + d*(1 - std::pow(r, k));
-        rate = d*k*std::pow(r, k - 1)/T_;
-        integral = T_*(a*s + d*(s + (std::pow(r, k + 1) - 1)/(k + 1)));
+        p.value = a + d*(1 - std::pow(r, k));
+        p.rate = d*k*std::pow(r, k - 1)/T_;
+        p.integral = T_*(a*s + d*(s + (std::pow(r, k + 1) - 1)/(k + 1)));
     }
     else
     {
         const cubicHermite h(s);
         const cubicHermite::ends e{a, m, v1_, 0};
-        value = h.value(e, T_);
-        rate = h.slope(e, T_);
+        p.value = h.value(e, T_);
+        p.rate = h.slope(e, T_);
 
         // int_0^s of the basis h00, h10, h01 (h11 has zero weight)
         const scalar s2 = s*s;
         const scalar s3 = s2*s;
         const scalar s4 = s3*s;
-        integral =
+        p.integral =
             T_
            *(
                 (s4/2 - s3 + s)*a
@@ -101,36 +97,32 @@ void Foam::inputBlend::approach
 
     if (tau >= T_)
     {
-        value = v1_;
-        rate = 0;
-        integral += v1_*(tau - T_);
+        p.value = v1_;
+        p.rate = 0;
+        p.integral += v1_*(tau - T_);
     }
+    return p;
 }
 
 
-void Foam::inputBlend::at
-(
-    const scalar tau,
-    scalar& value,
-    scalar& rate,
-    scalar& integral
-) const
+Foam::inputBlend::sample Foam::inputBlend::at(const scalar tau) const
 {
+    const scalar D = m0_*stopTime_/3;
     if (stopTime_ > 0 && tau < stopTime_)
     {
-        const scalar D = m0_*stopTime_/3;
         const scalar r = 1 - tau/stopTime_;
-        value = v0_ + D*(1 - r*r*r);
-        rate = 3*D*r*r/stopTime_;
-        integral = v0_*tau + D*(tau - stopTime_*(1 - r*r*r*r)/4);
-        return;
+        return
+        {
+            v0_ + D*(1 - r*r*r),
+            3*D*r*r/stopTime_,
+            v0_*tau + D*(tau - stopTime_*(1 - r*r*r*r)/4)
+        };
     }
 
-    approach(tau - stopTime_, value, rate, integral);
-    if (stopTime_ > 0)
-    {
-        integral += v0_*stopTime_ + 0.75*m0_*stopTime_*stopTime_/3;
-    }
+    sample p = approach(tau - stopTime_);
+    // the stop piece's integral, int_0^T1 (v0 + D(1 - (1 - t/T1)^3)) dt
+    p.integral += (v0_ + 0.75*D)*stopTime_;
+    return p;
 }
 
 
@@ -138,17 +130,13 @@ void Foam::inputBlend::at
 
 Foam::scalar Foam::inputBlend::value(const scalar tau) const
 {
-    scalar v, m, I;
-    at(tau, v, m, I);
-    return v;
+    return at(tau).value;
 }
 
 
 Foam::scalar Foam::inputBlend::rate(const scalar tau) const
 {
-    scalar v, m, I;
-    at(tau, v, m, I);
-    return m;
+    return at(tau).rate;
 }
 
 
@@ -159,16 +147,15 @@ void Foam::inputBlend::valueAndRate
     scalar& rate
 ) const
 {
-    scalar I;
-    at(tau, value, rate, I);
+    const sample p = at(tau);
+    value = p.value;
+    rate = p.rate;
 }
 
 
 Foam::scalar Foam::inputBlend::integral(const scalar tau) const
 {
-    scalar v, m, I;
-    at(tau, v, m, I);
-    return I;
+    return at(tau).integral;
 }
 
 

@@ -69,24 +69,17 @@ class inputBlend
 
     // Private Member Functions
 
-        //- The approach (after the stop piece) at tau in [0, T]: value,
-        //  rate and integral from its start
-        void approach
-        (
-            const scalar tau,
-            scalar& value,
-            scalar& rate,
-            scalar& integral
-        ) const;
+        //- Value, rate and the integral of the value from the start
+        struct sample
+        {
+            scalar value, rate, integral;
+        };
 
-        //- Everything at time tau since the start
-        void at
-        (
-            const scalar tau,
-            scalar& value,
-            scalar& rate,
-            scalar& integral
-        ) const;
+        //- The approach (after the stop piece) at tau [s] from its start
+        sample approach(const scalar tau) const;
+
+        //- The blend at tau [s] since the start
+        sample at(const scalar tau) const;
 
 
 public:

@@ -34,7 +34,7 @@ Foam::swimControllers::headingPI::headingPI
     yaw_(dict.function1<scalar>("yaw")),
     kd_(dict.getOrDefault<scalar>("kd", 0))
 {
-    const scalar kp = dict.get<scalar>("kp");
+    const scalar kp = pi_.kp();
     if (!std::isfinite(kd_) || kd_*kp < 0)
     {
         FatalIOErrorInFunction(dict)
