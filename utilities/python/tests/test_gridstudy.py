@@ -58,6 +58,14 @@ def plant_level(work, refine, cells, end=4):
     return case
 
 
+def add_steps(case, *times):
+    """Append steps ending at the given times to a planted level's
+    solverCost record (as a continued run that wrote no fields there)."""
+    with open(os.path.join(case, "postProcessing", "solverCost", "0",
+                           "solverIterations.dat"), "a") as f:
+        f.writelines("%g 2 20 10 10 1e-4 1 0.1\n" % t for t in times)
+
+
 @pytest.fixture
 def work(tmp_path):
     if shutil.which("foamListTimes") is None:
@@ -126,9 +134,7 @@ def test_level_ended_between_write_times_is_counted(work):
     case = plant_level(work, "2.828", 64000, end=4)
     shutil.rmtree(os.path.join(case, "4"))
     os.makedirs(os.path.join(case, "3.9687"))
-    with open(os.path.join(case, "postProcessing", "solverCost", "0",
-                           "solverIterations.dat"), "a") as f:
-        f.write("3.99 2 20 10 10 1e-4 1 0.1\n4 2 20 10 10 1e-4 1 0.1\n")
+    add_steps(case, 3.99, 4)
     gridstudy.table(work, ["U"], 2)
     rows = read_table(os.path.join(work, gridstudy.RESULTS)).records()
     assert math.isclose(rows[-1]["refine"], 2.828)
@@ -136,9 +142,7 @@ def test_level_ended_between_write_times_is_counted(work):
     # one step short of endTime is not there yet
     case = plant_level(work, "4", 128000, end=4)
     shutil.rmtree(os.path.join(case, "4"))
-    with open(os.path.join(case, "postProcessing", "solverCost", "0",
-                           "solverIterations.dat"), "a") as f:
-        f.write("3.99 2 20 10 10 1e-4 1 0.1\n")
+    add_steps(case, 3.99)
     gridstudy.table(work, ["U"], 2)
     rows = read_table(os.path.join(work, gridstudy.RESULTS)).records()
     assert 4 not in [r["refine"] for r in rows]
