@@ -1,5 +1,7 @@
+find_package(Eigen3 REQUIRED)
 swim_add_library(swimRigidBody)
-target_link_libraries(swimRigidBody PUBLIC swimCore)
+# interfaceQuasiNewton: Eigen's least squares
+target_link_libraries(swimRigidBody PUBLIC swimCore Eigen3::Eigen)
 swim_use_foam(swimRigidBody finiteVolume meshTools functionObjects/forces:forces
     sixDoFRigidBodyMotion)
 # viscousStress: the turbulence and transport models' stress

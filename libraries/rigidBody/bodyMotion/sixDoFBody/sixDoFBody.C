@@ -22,6 +22,13 @@ namespace bodyMotions
 }
 }
 
+const Foam::Enum<Foam::bodyMotions::sixDoFBody::couplingMethod>
+Foam::bodyMotions::sixDoFBody::couplingMethodNames
+({
+    {couplingMethod::quasiNewton, "quasiNewton"},
+    {couplingMethod::relaxation, "relaxation"}
+});
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -64,6 +71,116 @@ void Foam::bodyMotions::sixDoFBody::primeRelaxation() const
 }
 
 
+void Foam::bodyMotions::sixDoFBody::relax(const bool relaxed)
+{
+    if (relaxed == relaxed_)
+    {
+        return;
+    }
+    relaxed_ = relaxed;
+    if (dict_.getOrDefault<scalar>("accelerationRelaxation", 1) != 1)
+    {
+        // The motion re-reads its parameters, restraints and constraints
+        // (stateless in v1912), reporting the constraints: not every
+        // iteration
+        const int level = messageStream::level;
+        messageStream::level = 0;
+        motion_->read(relaxed ? dict_ : unrelaxedDict_);
+        messageStream::level = level;
+    }
+}
+
+
+Foam::interfaceQuasiNewton::vectorType Foam::bodyMotions::sixDoFBody::scaled
+(
+    const vector& force,
+    const vector& torque
+) const
+{
+    const scalar m = motion_->mass();
+    const diagTensor& I = motion_->momentOfInertia();
+    const vector f(frame_.T() & force);
+    const vector tau(frame_.T() & torque);
+
+    interfaceQuasiNewton::vectorType x(6);
+    x << f.x()/m, f.y()/m, f.z()/m,
+        tau.x()/sqrt(m*I.xx()), tau.y()/sqrt(m*I.yy()), tau.z()/sqrt(m*I.zz());
+    return x;
+}
+
+
+Foam::Pair<Foam::vector> Foam::bodyMotions::sixDoFBody::unscaled
+(
+    const interfaceQuasiNewton::vectorType& x
+) const
+{
+    const scalar m = motion_->mass();
+    const diagTensor& I = motion_->momentOfInertia();
+    const vector f(m*x(0), m*x(1), m*x(2));
+    const vector tau
+    (
+        sqrt(m*I.xx())*x(3), sqrt(m*I.yy())*x(4), sqrt(m*I.zz())*x(5)
+    );
+    return Pair<vector>(frame_ & f, frame_ & tau);
+}
+
+
+void Foam::bodyMotions::sixDoFBody::startStep
+(
+    const vector& force,
+    const vector& torque
+)
+{
+    frame_ = motion_->orientation();
+    quasiNewton_->newStep();
+    relax(true);
+
+    // The predictor's accelerations, r (F/m, Q0^T tau) + (1 - r) (a, tau)
+    // of the last solve: the load it acts with, in the absence of restraints
+    // (exactly so for r = 1)
+    const scalar r = dict_.getOrDefault<scalar>("accelerationRelaxation", 1);
+    guess_ = scaled(force, torque);
+    if (r != 1)
+    {
+        const scalar m = motion_->mass();
+        const vector last(frame_ & motion_->state().tau());
+        guess_ = r*guess_ + (1 - r)*scaled(m*motion_->state().a(), last);
+    }
+}
+
+
+void Foam::bodyMotions::sixDoFBody::iterate
+(
+    const vector& force,
+    const vector& torque,
+    const scalar dt
+)
+{
+    const interfaceQuasiNewton::vectorType load(scaled(force, torque));
+    const interfaceQuasiNewton::vectorType next(quasiNewton_->next(guess_, load));
+
+    // The master's decision for every rank (their loads are the same
+    // reduced ones)
+    scalarList x(next.data(), next.data() + next.size());
+    residual_ = (load - guess_).norm();
+    if (residual_ <= tolerance_)
+    {
+        // Converged: the newest load, unrelaxed
+        x = scalarList(load.data(), load.data() + load.size());
+    }
+    Pstream::scatter(x);
+    Pstream::scatter(residual_);
+    guess_ = Eigen::Map<const interfaceQuasiNewton::vectorType>(x.cdata(), x.size());
+
+    relax(false);
+    const Pair<vector> applied(unscaled(guess_));
+    motion_->update
+    (
+        false, applied.first(), applied.second(), dt, runTime_.deltaT0Value()
+    );
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::bodyMotions::sixDoFBody::sixDoFBody
@@ -97,8 +214,23 @@ Foam::bodyMotions::sixDoFBody::sixDoFBody
         kinematicsInput::readCount(dict.subDict("coupling"), "maxIterations", 1)
     ),
     iterations_(0),
-    residual_(0)
+    residual_(0),
+    unrelaxedDict_(dict_),
+    relaxed_(true),
+    frame_(initialOrientation_),
+    guess_(interfaceQuasiNewton::vectorType::Zero(6))
 {
+    const checkedDict coupling(dict.subDict("coupling"));
+    const couplingMethod method = kinematicsInput::readEnumOrDefault
+    (
+        couplingMethodNames, coupling, "method", couplingMethod::quasiNewton
+    );
+    if (method == couplingMethod::quasiNewton)
+    {
+        quasiNewton_.reset(new interfaceQuasiNewton(coupling));
+    }
+    unrelaxedDict_.set("accelerationRelaxation", scalar(1));
+
     // What v1912's sixDoFRigidBodyMotion reads from the body dictionary
     // besides the entries checked above; its solver, restraints and
     // constraints are read whole by it
@@ -174,10 +306,17 @@ void Foam::bodyMotions::sixDoFBody::update
     const bool newStep
 )
 {
+    // OpenFOAM's motion takes the moment about its centre of rotation
+    const vector torque = moment - (motion_->centreOfRotation() ^ force);
+
     if (newStep)
     {
         motion_->newTime();
         iterations_ = 0;
+        if (quasiNewton_)
+        {
+            startStep(force, torque);
+        }
     }
     else if (iterations_ >= maxIterations_)
     {
@@ -187,10 +326,13 @@ void Foam::bodyMotions::sixDoFBody::update
     else
     {
         ++iterations_;
+        if (quasiNewton_)
+        {
+            iterate(force, torque, dt);
+            return;
+        }
     }
 
-    // OpenFOAM's motion takes the moment about its centre of rotation
-    const vector torque = moment - (motion_->centreOfRotation() ^ force);
     const vector aBefore = motion_->state().a();
     motion_->update(newStep, force, torque, dt, runTime_.deltaT0Value());
     residual_ = mag(motion_->state().a() - aBefore);
@@ -207,6 +349,10 @@ void Foam::bodyMotions::sixDoFBody::writeState(Ostream& os) const
     motion_->state().write(os);
     os.writeEntry("couplingIterations", iterations_);
     os.writeEntry("couplingResidual", residual_);
+    if (quasiNewton_)
+    {
+        quasiNewton_->write(os);
+    }
 
     os.precision(oldPrecision);
 }
@@ -231,6 +377,11 @@ void Foam::bodyMotions::sixDoFBody::readState(const dictionary& dict, const scal
         }
     }
     motion_.reset(new sixDoFRigidBodyMotion(dict_, dict, runTime_));
+    relaxed_ = true;
+    if (quasiNewton_)
+    {
+        quasiNewton_->read(dict);
+    }
 }
 
 

@@ -18,11 +18,33 @@ Description
     the swimming direction (the default direction: head first), which is
     what the body history and the swimmingPerformance function object use.
 
-    Coupling: the first call of a time step starts the step from the last
-    state; every further call (overSwimFoam's outer correctors) re-solves
-    the step with the latest force and moment, relaxed by
-    accelerationRelaxation, until the linear acceleration changes by less
-    than the tolerance or maxIterations is reached.
+    Coupling: the first call of a time step (the predictor, the only one
+    of an explicit solver such as overPimpleDyMFoam) starts the step from
+    the last state with the last force and moment, relaxed by
+    accelerationRelaxation. Every further call (overSwimFoam's outer
+    correctors) is a coupling iteration, by one of two methods:
+
+      - quasiNewton (default): the generalized load is iterated to the
+        fixed point of the unrelaxed coupling by interfaceQuasiNewton
+        (IQN-ILS), the motion solving these iterations with relaxation 1.
+        The load is scaled to generalized accelerations in the body frame
+        of the step's start Q0,
+
+            x = (Q0^T F/m, (Q0^T tau)_i/sqrt(m I_i))     [m/s^2]
+
+        (tau about the centre of rotation, I_i the principal moments): the
+        linear acceleration, and the angular acceleration times the
+        radius of gyration sqrt(I_i/m), so that surge, sway and yaw count
+        alike and |x|^2 m is the load's norm F^2/m + sum tau_i^2/I_i in the
+        inverse mass metric. The residual is |H(x) - x| of the guess the
+        flow was solved with; once it is within the tolerance, the body
+        takes the newest load unrelaxed, so that its state satisfies the
+        equation of motion with the final force.
+      - relaxation: the step is re-solved with the latest force and
+        moment, relaxed by accelerationRelaxation; the residual is the
+        change of the linear acceleration.
+
+    The iterations stop at the tolerance or after maxIterations.
 
     The state (centre of rotation, orientation, velocity, acceleration,
     angular momentum, torque) is written at full precision with every time
@@ -51,8 +73,12 @@ Usage
         restraints      { }                 // optional, OpenFOAM's types
         coupling                            // used by overSwimFoam
         {
-            tolerance       1e-5;           // on |delta a| [m/s^2] > 0
+            tolerance       1e-5;           // on the residual [m/s^2] > 0
             maxIterations   20;             // >= 1
+            method          quasiNewton;    // optional: quasiNewton
+                                            // (default) | relaxation
+            initialRelaxation 0.1;          // quasiNewton, optional:
+            reuse           0;              // interfaceQuasiNewton
         }
     }
     \endverbatim
@@ -67,7 +93,10 @@ SourceFiles
 
 #include "checkedDict.H"
 #include "bodyMotion.H"
+#include "interfaceQuasiNewton.H"
 #include "sixDoFRigidBodyMotion.H"
+#include "Enum.H"
+#include "Pair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -80,6 +109,20 @@ class sixDoFBody
 :
     public bodyMotion
 {
+public:
+
+    //- Coupling iteration methods
+    enum class couplingMethod
+    {
+        quasiNewton,
+        relaxation
+    };
+
+    static const Enum<couplingMethod> couplingMethodNames;
+
+
+private:
+
     // Private data
 
         //- The body dictionary (OpenFOAM's motion reads its parameters)
@@ -100,8 +143,24 @@ class sixDoFBody
         //- Solves of the current time step after its first
         label iterations_;
 
-        //- Change of the acceleration in the last coupling iteration
+        //- Residual of the last coupling iteration [m/s^2]
         scalar residual_;
+
+        //- The coupling accelerator (quasiNewton; null for relaxation)
+        autoPtr<interfaceQuasiNewton> quasiNewton_;
+
+        //- The body dictionary with accelerationRelaxation 1, for the
+        //  quasiNewton iterations
+        dictionary unrelaxedDict_;
+
+        //- Whether the motion relaxes with accelerationRelaxation (else 1)
+        bool relaxed_;
+
+        //- Body frame of the time step's start, Q0
+        tensor frame_;
+
+        //- The load (scaled) the motion holds in the current time step
+        interfaceQuasiNewton::vectorType guess_;
 
 
     // Private Member Functions
@@ -116,6 +175,26 @@ class sixDoFBody
         //  relaxed and a restarted run continues exactly as the
         //  uninterrupted one.
         void primeRelaxation() const;
+
+        //- The motion relaxed by accelerationRelaxation, or not
+        void relax(const bool relaxed);
+
+        //- Force and torque about the centre of rotation, scaled (frame_)
+        interfaceQuasiNewton::vectorType scaled
+        (
+            const vector& force,
+            const vector& torque
+        ) const;
+
+        //- The force and torque of a scaled load
+        Pair<vector> unscaled(const interfaceQuasiNewton::vectorType& x) const;
+
+        //- Start a quasiNewton time step from the motion after newTime:
+        //  the scaled load the predictor acts with
+        void startStep(const vector& force, const vector& torque);
+
+        //- A quasiNewton coupling iteration with the load of the guess
+        void iterate(const vector& force, const vector& torque, const scalar dt);
 
 
 public:
