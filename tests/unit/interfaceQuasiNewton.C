@@ -79,7 +79,8 @@ TEST_CASE("interfaceQuasiNewton: linear map exact after n + 1 evaluations", "[in
         CHECK((x - exact).norm() > 1e6*exact.norm());
     }
 
-    interfaceQuasiNewton iqn(swimTest::dict("initialRelaxation 0.05;"));
+    // Without the filter: exact after n + 1 evaluations
+    interfaceQuasiNewton iqn(swimTest::dict("initialRelaxation 0.05; filter 0;"));
     vectorType x = vectorType::Zero(n);
     for (label k = 0; k <= n; ++k)
     {
@@ -92,6 +93,19 @@ TEST_CASE("interfaceQuasiNewton: linear map exact after n + 1 evaluations", "[in
     CHECK(err < 1e-12);
     // ... and its residual vanishes to round-off
     CHECK((H(x) - x).norm() < 1e-11*b.norm());
+
+    // With the default filter (nearly parallel secant steps left out) a few
+    // evaluations more
+    interfaceQuasiNewton filtered(swimTest::dict("initialRelaxation 0.05;"));
+    CHECK(filtered.filter() == interfaceQuasiNewton::defaultFilter);
+    x = vectorType::Zero(n);
+    while ((x - exact).norm() > 1e-12*exact.norm() && filtered.iterations() < 4*n)
+    {
+        x = filtered.next(x, H(x));
+    }
+    INFO("default filter: " << filtered.iterations() << " evaluations");
+    CHECK((x - exact).norm() <= 1e-12*exact.norm());
+    CHECK(filtered.iterations() <= 2*n);
 }
 
 
@@ -181,7 +195,10 @@ TEST_CASE("interfaceQuasiNewton: reused pairs, restart round trip", "[interfaceQ
         return s*b - M*x;
     };
 
-    interfaceQuasiNewton iqn(swimTest::dict("initialRelaxation 0.05; reuse 2;"));
+    interfaceQuasiNewton iqn
+    (
+        swimTest::dict("initialRelaxation 0.05; filter 0; reuse 2;")
+    );
     vectorType x = vectorType::Zero(n);
     for (label k = 0; k <= n; ++k)
     {
@@ -205,7 +222,7 @@ TEST_CASE("interfaceQuasiNewton: reused pairs, restart round trip", "[interfaceQ
     // Restarted from the written pairs: the same guess, bit for bit
     interfaceQuasiNewton restarted
     (
-        swimTest::dict("initialRelaxation 0.05; reuse 2;")
+        swimTest::dict("initialRelaxation 0.05; filter 0; reuse 2;")
     );
     restarted.read(dictionary(IStringStream(os.str())()));
     const vectorType again = restarted.next(x0, H(x0, -0.5));
@@ -286,7 +303,9 @@ TEST_CASE("interfaceQuasiNewton: bad input names the keyword", "[interfaceQuasiN
     CHECK_THAT(message("initialRelaxation 1.5;"), Catch::Contains("(0, 1]"));
     CHECK_THAT(message("reuse -1;"), Catch::Contains("'reuse'"));
     CHECK_THAT(message("reuse 101;"), Catch::Contains("'reuse'"));
-    CHECK(message("initialRelaxation 1; reuse 100;").empty());
+    CHECK_THAT(message("filter 1;"), Catch::Contains("'filter'"));
+    CHECK_THAT(message("filter -1e-3;"), Catch::Contains("[0, 1)"));
+    CHECK(message("initialRelaxation 1; filter 0; reuse 100;").empty());
 
     const std::string body =
         "body { type sixDoF; mass 1; centreOfMass (0 0 0);"

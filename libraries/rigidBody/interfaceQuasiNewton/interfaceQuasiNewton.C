@@ -11,7 +11,7 @@
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 const Foam::scalar Foam::interfaceQuasiNewton::defaultInitialRelaxation = 0.1;
-const Foam::scalar Foam::interfaceQuasiNewton::filterTolerance = 1e-10;
+const Foam::scalar Foam::interfaceQuasiNewton::defaultFilter = 1e-2;
 const Foam::label Foam::interfaceQuasiNewton::maxReuse = 100;
 
 
@@ -69,6 +69,13 @@ Foam::interfaceQuasiNewton::interfaceQuasiNewton(const checkedDict& couplingDict
             {0, 1, true, false}
         )
     ),
+    filter_
+    (
+        kinematicsInput::readOrDefault
+        (
+            couplingDict, "filter", defaultFilter, {0, 1, false, true}
+        )
+    ),
     reuse_
     (
         couplingDict.found("reuse")
@@ -123,7 +130,7 @@ Foam::interfaceQuasiNewton::vectorType Foam::interfaceQuasiNewton::update
     }
 
     // Filter (modified Gram-Schmidt, newest first): at most n columns, each
-    // with an orthogonal part of at least filterTolerance of its norm
+    // with an orthogonal part above filter_ times its norm
     Eigen::MatrixXd basis(n, 0);
     std::vector<std::size_t> used;
     for (std::size_t j = 0; j < dr.size() && Eigen::Index(used.size()) < n; ++j)
@@ -135,7 +142,7 @@ Foam::interfaceQuasiNewton::vectorType Foam::interfaceQuasiNewton::update
             q -= basis.col(i).dot(q)*basis.col(i);
         }
         const scalar orthogonal = q.norm();
-        if (norm > 0 && orthogonal > filterTolerance*norm)
+        if (norm > 0 && orthogonal > filter_*norm)
         {
             basis.conservativeResize(n, basis.cols() + 1);
             basis.col(basis.cols() - 1) = q/orthogonal;

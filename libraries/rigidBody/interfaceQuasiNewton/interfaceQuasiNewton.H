@@ -34,20 +34,25 @@ Description
     The pairs of the last 'reuse' time steps are kept (newest first, behind
     the current step's): then the first evaluation of a step uses them
     instead of the relaxed step. Columns nearly dependent on newer ones
-    (orthogonal part below filterTolerance of their norm, modified
+    (orthogonal part not above 'filter' times their norm, by modified
     Gram-Schmidt, newest first) are left out of the least squares, and no
     more than n are used; the least squares is solved by Eigen's
-    Householder QR.
+    Householder QR. The filter keeps the fluid's own iteration error (a
+    flow not yet converged within the step) from being taken for a
+    Jacobian: nearly parallel secant steps, their differences dominated by
+    it, would give arbitrarily large coefficients c. A filter of 0 drops
+    only exactly dependent columns (the n + 1 property above).
 
     The kept pairs are the state carried across time steps: write() and
     read() give it to a restart exactly (nothing when reuse is 0).
 
 Usage
-    The coupling dictionary (both entries optional):
+    The coupling dictionary (all entries optional):
     \verbatim
     coupling
     {
         initialRelaxation   0.1;    // omega_0 in (0, 1], default 0.1
+        filter              1e-2;   // in [0, 1), default 1e-2
         reuse               0;      // time steps whose pairs are reused,
                                     // in [0, 100], default 0
     }
@@ -95,6 +100,9 @@ private:
         //- omega_0 from the dictionary
         scalar initialRelaxation_;
 
+        //- Relative orthogonal part at or below which a column is left out
+        scalar filter_;
+
         //- Time steps whose pairs are kept
         label reuse_;
 
@@ -130,8 +138,8 @@ public:
     //- Default of initialRelaxation
     static const scalar defaultInitialRelaxation;
 
-    //- Relative orthogonal part below which a column is left out
-    static const scalar filterTolerance;
+    //- Default of filter
+    static const scalar defaultFilter;
 
     //- Upper bound of reuse
     static const label maxReuse;
@@ -167,6 +175,11 @@ public:
         scalar initialRelaxation() const
         {
             return initialRelaxation_;
+        }
+
+        scalar filter() const
+        {
+            return filter_;
         }
 
         label reuse() const

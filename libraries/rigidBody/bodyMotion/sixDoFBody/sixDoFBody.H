@@ -78,7 +78,8 @@ Usage
             method          quasiNewton;    // optional: quasiNewton
                                             // (default) | relaxation
             initialRelaxation 0.1;          // quasiNewton, optional:
-            reuse           0;              // interfaceQuasiNewton
+            filter          1e-2;           // interfaceQuasiNewton
+            reuse           0;
         }
     }
     \endverbatim
