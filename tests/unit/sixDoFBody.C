@@ -11,7 +11,8 @@ Description
     the torque about the centre of rotation; a body spinning about a
     principal axis carries points (and reports its rotation) by the
     closed-form rotation; the state
-    round trip restarts exactly, coupling iterations included; bad input.
+    round trip restarts exactly, coupling iterations (quasiNewton with and
+    without reused pairs, relaxation) included; bad input.
 \*---------------------------------------------------------------------------*/
 
 #include <catch2/catch.hpp>
@@ -166,8 +167,27 @@ TEST_CASE("bodyMotion sixDoF: steady spin carries points by the closed-form rota
 
 TEST_CASE("bodyMotion sixDoF: state round trip restarts exactly", "[bodyMotion][sixDoF][restart]")
 {
-    const std::string text =
-        "body { type sixDoF; " + rigid + " accelerationRelaxation 0.7; }";
+    // The quasiNewton coupling (default) with and without reused secant
+    // pairs (written with the state), and the relaxation
+    const std::string text = GENERATE
+    (
+        std::string("body { type sixDoF; " + rigid + " accelerationRelaxation 0.7; }"),
+        std::string
+        (
+            "body { type sixDoF; mass 2; centreOfMass (0.5 0.1 0);"
+            " momentOfInertia (0.2 0.3 0.4); solver { type Newmark; }"
+            " accelerationRelaxation 0.7;"
+            " coupling { tolerance 1e-12; maxIterations 50; reuse 2; } }"
+        ),
+        std::string
+        (
+            "body { type sixDoF; mass 2; centreOfMass (0.5 0.1 0);"
+            " momentOfInertia (0.2 0.3 0.4); solver { type Newmark; }"
+            " accelerationRelaxation 0.7;"
+            " coupling { tolerance 1e-12; maxIterations 50; method relaxation; } }"
+        )
+    );
+    INFO(text);
     auto force = [](const scalar t)
     {
         return vector(-std::cos(2*t), 0.3*std::sin(t), 0.1);
