@@ -39,7 +39,11 @@ Description
         inverse mass metric. The residual is |H(x) - x| of the guess the
         flow was solved with; once it is within the tolerance, the body
         takes the newest load unrelaxed, so that its state satisfies the
-        equation of motion with the final force.
+        equation of motion with the final force. The first guess is the
+        predictor's load, r x(F, tau) + (1 - r) x(m a, Q0 tau_body) of the
+        last solve for accelerationRelaxation r (exactly so without
+        restraints; 1, the default, suits quasiNewton). All ranks take the
+        master's guess.
       - relaxation: the step is re-solved with the latest force and
         moment, relaxed by accelerationRelaxation; the residual is the
         change of the linear acceleration.
@@ -47,8 +51,8 @@ Description
     The iterations stop at the tolerance or after maxIterations.
 
     The state (centre of rotation, orientation, velocity, acceleration,
-    angular momentum, torque) is written at full precision with every time
-    and read back on restart.
+    angular momentum, torque; with reuse the secant pairs) is written at
+    full precision with every time and read back on restart.
 
 Usage
     \verbatim
