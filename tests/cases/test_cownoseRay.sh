@@ -34,8 +34,6 @@ setEntry constant/dynamicMeshDict swimmerMotionCoeffs/kinematics/ramp/duration 0
 # swimFoam's stencil writes its donors at the write times (checked below)
 foamDictionary system/fvSchemes -entry oversetInterpolation/writeStencil -add true > /dev/null
 foamDictionary system/fvSchemes -entry oversetInterpolation/log -add true > /dev/null
-# swimOverset's default, which the tutorial leaves for acceptors (its README)
-foamDictionary system/fvSchemes -entry oversetInterpolation/surfaceCells -set hole > /dev/null
 rm -rf "$WORK/cownoseRayParallel"
 cp -r . "$WORK/cownoseRayParallel"
 run "$solver"
