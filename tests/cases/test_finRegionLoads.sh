@@ -148,7 +148,8 @@ setControl "adjustTimeStep no" "deltaT 0.01" "endTime 0.03" "writeControl timeSt
     "functions/forces { type forces; libs (forces); patches (ray); rho rhoInf;
        rhoInf 1000; CofR (0 0 0); }"
 # (the tutorial's start-up ramp: at 3 % of the amplitude by the last step;
-# with a 0.05 s ramp, at 90 %, the mirror images differ by 2e-2)
+# with a 0.05 s ramp, at 90 %, the mirror images differed by 2e-2 on the
+# block snapped whole, before it was mirrored)
 run "$(foamDictionary -entry application -value system/controlDict)"
 checkSums 9 3
 "$SWIMFOAM_PYTHON" - <<'PY' || fail "left and right fin regions not mirror images"
@@ -167,8 +168,9 @@ worst = max(abs(right[f"{g}_Fp_zeta"][-1] - left[f"{mirror[g]}_Fp_zeta"][-1])
             for g in mirror)/total
 print(f"vertical pressure force, right vs mirrored left regions: largest difference "
       f"{worst:.1e} of the largest region's")
-# the mesh is not exactly symmetric (snappyHexMesh): measured 5e-4
-assert worst < 1e-2
+# the mesh is mirror-symmetric to round-off (its block meshed in one half
+# and mirrored): measured 1.5e-6; 5e-4 with the block snapped whole
+assert worst < 1e-4, worst
 PY
 pass "3D ray: the regions add up to the totals; the fins' regions mirror each other"
 
