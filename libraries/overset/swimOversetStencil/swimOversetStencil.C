@@ -342,15 +342,15 @@ Foam::swimOversetStencil::bodySurfaces
 }
 
 
-Foam::labelList Foam::swimOversetStencil::cellsNear
+void Foam::swimOversetStencil::cellsNear
 (
     const boundBox& bb,
-    const label skipZone
+    const label skipZone,
+    DynamicList<label>& cells
 )
 {
     // Each zone's octree holds its cells' bounding boxes: the cells whose
     // box meets bb, in O(log N + the cells found)
-    DynamicList<label> cells;
     const treeBoundBox box(bb);
     for (label zonei = 0; zonei < nZones_; ++zonei)
     {
@@ -358,14 +358,9 @@ Foam::labelList Foam::swimOversetStencil::cellsNear
         {
             continue;
         }
-        const indexedOctree<treeDataCell>& t = tree(zonei);
-        const labelList& zc = t.shapes().cellLabels();
-        for (const label i : t.findBox(box))
-        {
-            cells.append(zc[i]);
-        }
+        tree(zonei);
+        boxQueries_[zonei].find(box, cells);
     }
-    return labelList(std::move(cells));
 }
 
 
@@ -385,14 +380,16 @@ Foam::labelList Foam::swimOversetStencil::surfaceCells
     const scalar grow =
         (current ? 0 : max(zoneMove)) + 1e-9*mesh_.bounds().mag();
     const labelList& zoneID = this->zoneID();
-    DynamicList<label> cells;
+    DynamicList<label> cells, near;
     forAll(samples, bodyZone)
     {
         for (const point& p : samples[bodyZone])
         {
             const vector d = vector::uniform(grow);
             const boundBox bb(p - d, p + d);
-            for (const label celli : cellsNear(bb, bodyZone))
+            near.clear();
+            cellsNear(bb, bodyZone, near);
+            for (const label celli : near)
             {
                 if
                 (
@@ -428,7 +425,9 @@ void Foam::swimOversetStencil::cutHoles
         }
         // Only the cells of the other zones near the body get the test
         const closedSurfaceInside& surf = surfaces[bodyZone];
-        for (const label celli : cellsNear(surf.bounds(), bodyZone))
+        DynamicList<label> near;
+        cellsNear(surf.bounds(), bodyZone, near);
+        for (const label celli : near)
         {
             if (surf.bounds().contains(C[celli]) && surf.inside(C[celli]))
             {
@@ -616,7 +615,9 @@ void Foam::swimOversetStencil::refreshUncovered()
         boundBox near(old_.surfaces[bodyZone].bounds());
         near.min() -= vector::uniform(maxMove);
         near.max() += vector::uniform(maxMove);
-        for (const label celli : cellsNear(near, bodyZone))
+        DynamicList<label> cells;
+        cellsNear(near, bodyZone, cells);
+        for (const label celli : cells)
         {
             if
             (
@@ -902,6 +903,7 @@ Foam::swimOversetStencil::tree(const label zonei)
                 treeBoundBox(bb), 8, 10, 6
             )
         );
+        boxQueries_.set(zonei, new cellBoxQuery(trees_[zonei]));
     }
     return trees_[zonei];
 }
@@ -1873,6 +1875,7 @@ Foam::swimOversetStencil::swimOversetStencil
     findBodyPatches();
     findOversetPatches();
     trees_.setSize(nZones_);
+    boxQueries_.setSize(nZones_);
     treePoints_.setSize(nZones_);
     treeChecked_.setSize(nZones_, false);
     lastDonor_.setSize(nZones_);

@@ -117,6 +117,7 @@ SourceFiles
 #include "cellCellStencil.H"
 #include "checkedDict.H"
 #include "closedSurfaceInside.H"
+#include "cellBoxQuery.H"
 #include "leastSquaresDonorWeights.H"
 #include "donorCandidate.H"
 #include "indexedOctree.H"
@@ -190,6 +191,9 @@ private:
             //- Octree of each zone's cells, with the points it was built on
             PtrList<indexedOctree<treeDataCell>> trees_;
             List<pointField> treePoints_;
+
+            //- Box queries in each zone's octree (rebuilt with it)
+            PtrList<cellBoxQuery> boxQueries_;
 
             //- Has this update checked the zone's octree against the points?
             boolList treeChecked_;
@@ -321,8 +325,13 @@ private:
         bool wasHole(const label celli) const;
 
         //- The cells of every zone but skipZone whose bounding box meets bb
-        //  (each zone's octree)
-        labelList cellsNear(const boundBox& bb, const label skipZone);
+        //  (each zone's octree), appended to cells
+        void cellsNear
+        (
+            const boundBox& bb,
+            const label skipZone,
+            DynamicList<label>& cells
+        );
 
         //- The cells of the zones but a body's own that contain a sample of
         //  that body's surface (samples per body zone), at the points

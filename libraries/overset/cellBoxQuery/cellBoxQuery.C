@@ -1,0 +1,79 @@
+/*---------------------------------------------------------------------------*\
+  swimFoam: bio-inspired swimmer simulation on OpenFOAM
+  Copyright (C) 2026 swimFoam developers
+  License: GPL-3.0-or-later (see LICENSE)
+\*---------------------------------------------------------------------------*/
+
+#include "cellBoxQuery.H"
+#include "error.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::cellBoxQuery::cellBoxQuery(const indexedOctree<treeDataCell>& tree)
+:
+    tree_(tree),
+    stamp_(tree.shapes().size(), -1),
+    query_(-1)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::cellBoxQuery::find
+(
+    const treeBoundBox& bb,
+    DynamicList<label>& cells
+) const
+{
+    using tree = indexedOctree<treeDataCell>;
+    const List<tree::node>& nodes = tree_.nodes();
+    if (nodes.empty() || !nodes[0].bb_.overlaps(bb))
+    {
+        return;
+    }
+    if (query_ == labelMax)
+    {
+        stamp_ = -1;
+        query_ = -1;
+    }
+    ++query_;
+
+    const treeDataCell& shapes = tree_.shapes();
+    const labelList& cellLabels = shapes.cellLabels();
+    stack_.clear();
+    stack_.append(0);
+    while (stack_.size())
+    {
+        const tree::node& nod = nodes[stack_.remove()];
+        forAll(nod.subNodes_, octant)
+        {
+            const labelBits sub = nod.subNodes_[octant];
+            if (tree::isNode(sub))
+            {
+                const label nodei = tree::getNode(sub);
+                if (nodes[nodei].bb_.overlaps(bb))
+                {
+                    stack_.append(nodei);
+                }
+            }
+            else if
+            (
+                tree::isContent(sub)
+             && nod.bb_.subBbox(octant).overlaps(bb)
+            )
+            {
+                for (const label shapei : tree_.contents()[tree::getContent(sub)])
+                {
+                    if (stamp_[shapei] != query_ && shapes.overlaps(shapei, bb))
+                    {
+                        stamp_[shapei] = query_;
+                        cells.append(cellLabels[shapei]);
+                    }
+                }
+            }
+        }
+    }
+}
+
+
+// ************************************************************************* //
