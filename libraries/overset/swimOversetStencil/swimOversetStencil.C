@@ -254,6 +254,52 @@ void Foam::swimOversetStencil::findOversetPatches()
 }
 
 
+void Foam::swimOversetStencil::findBodyFaces()
+{
+    // The body faces of each zone, and the points and edges of its samples
+    // (each once per processor): the mesh's topology, set once
+    const faceList& faces = mesh_.faces();
+    bodies_.setSize(nZones_);
+    List<DynamicList<label>> bodyFaces(nZones_), bodyPoints(nZones_);
+    List<DynamicList<edge>> bodyEdges(nZones_);
+    List<labelHashSet> seenPoints(nZones_);
+    List<edgeHashSet> seenEdges(nZones_);
+    forAll(bodyPatches_, i)
+    {
+        const polyPatch& pp = mesh_.boundaryMesh()[bodyPatches_[i]];
+        const label zonei = bodyPatchZone_[i];
+        forAll(pp, facei)
+        {
+            if (zoneID()[pp.faceCells()[facei]] != zonei)
+            {
+                continue;
+            }
+            const face& f = faces[pp.start() + facei];
+            bodyFaces[zonei].append(pp.start() + facei);
+            bodies_[zonei].nTriangles += f.size();
+            forAll(f, k)
+            {
+                if (seenPoints[zonei].insert(f[k]))
+                {
+                    bodyPoints[zonei].append(f[k]);
+                }
+                const edge e(f[k], f.nextLabel(k));
+                if (seenEdges[zonei].insert(e))
+                {
+                    bodyEdges[zonei].append(e);
+                }
+            }
+        }
+    }
+    forAll(bodies_, zonei)
+    {
+        bodies_[zonei].faces.transfer(bodyFaces[zonei]);
+        bodies_[zonei].points.transfer(bodyPoints[zonei]);
+        bodies_[zonei].edges.transfer(bodyEdges[zonei]);
+    }
+}
+
+
 Foam::PtrList<Foam::closedSurfaceInside>
 Foam::swimOversetStencil::bodySurfaces
 (
@@ -265,69 +311,51 @@ Foam::swimOversetStencil::bodySurfaces
     const bool current = &points == &mesh_.points();
 
     // Triangles (fan round the face centre) of the local faces per zone,
-    // and the surface's samples: every face's points, edge midpoints and
-    // centre, each point and edge once per processor
-    List<List<pointField>> tris(nZones_), samp(nZones_);
-    forAll(tris, zonei)
-    {
-        tris[zonei].setSize(Pstream::nProcs());
-        samp[zonei].setSize(Pstream::nProcs());
-    }
-    List<DynamicList<point>> local(nZones_), localSamples(nZones_);
-    List<labelHashSet> seenPoints(nZones_);
-    List<edgeHashSet> seenEdges(nZones_);
-    forAll(bodyPatches_, i)
-    {
-        const polyPatch& pp = mesh_.boundaryMesh()[bodyPatches_[i]];
-        const label zonei = bodyPatchZone_[i];
-        DynamicList<point>& tri = local[zonei];
-        DynamicList<point>& sample = localSamples[zonei];
-        forAll(pp, facei)
-        {
-            if (zoneID()[pp.faceCells()[facei]] != zonei)
-            {
-                continue;
-            }
-            const face& f = faces[pp.start() + facei];
-            const point c =
-                current ? pp.faceCentres()[facei] : f.centre(points);
-            sample.append(c);
-            forAll(f, k)
-            {
-                tri.append(points[f[k]]);
-                tri.append(points[f.nextLabel(k)]);
-                tri.append(c);
-                if (seenPoints[zonei].insert(f[k]))
-                {
-                    sample.append(points[f[k]]);
-                }
-                if (seenEdges[zonei].insert(edge(f[k], f.nextLabel(k))))
-                {
-                    sample.append
-                    (
-                        0.5*(points[f[k]] + points[f.nextLabel(k)])
-                    );
-                }
-            }
-        }
-    }
-    forAll(tris, zonei)
-    {
-        tris[zonei][Pstream::myProcNo()] = local[zonei];
-        Pstream::gatherList(tris[zonei]);
-        Pstream::scatterList(tris[zonei]);
-        samp[zonei][Pstream::myProcNo()] = localSamples[zonei];
-        Pstream::gatherList(samp[zonei]);
-        Pstream::scatterList(samp[zonei]);
-    }
-
+    // and the surface's samples: every face's centre, points and edge
+    // midpoints, gathered from every processor
     PtrList<closedSurfaceInside> surfaces(nZones_);
     samples.setSize(nZones_);
-    forAll(tris, zonei)
+    forAll(bodies_, zonei)
     {
+        const bodyTopology& body = bodies_[zonei];
+        List<pointField> tris(Pstream::nProcs()), samp(Pstream::nProcs());
+        pointField& tri = tris[Pstream::myProcNo()];
+        pointField& sample = samp[Pstream::myProcNo()];
+        tri.setSize(3*body.nTriangles);
+        sample.setSize
+        (
+            body.faces.size() + body.points.size() + body.edges.size()
+        );
+        label t = 0, s = 0;
+        for (const label facei : body.faces)
+        {
+            const face& f = faces[facei];
+            const point c =
+                current ? mesh_.faceCentres()[facei] : f.centre(points);
+            sample[s++] = c;
+            forAll(f, k)
+            {
+                tri[t++] = points[f[k]];
+                tri[t++] = points[f.nextLabel(k)];
+                tri[t++] = c;
+            }
+        }
+        for (const label pointi : body.points)
+        {
+            sample[s++] = points[pointi];
+        }
+        for (const edge& e : body.edges)
+        {
+            sample[s++] = 0.5*(points[e.first()] + points[e.second()]);
+        }
+        Pstream::gatherList(tris);
+        Pstream::scatterList(tris);
+        Pstream::gatherList(samp);
+        Pstream::scatterList(samp);
+
         const pointField all(ListListOps::combine<pointField>
         (
-            tris[zonei], accessOp<pointField>()
+            tris, accessOp<pointField>()
         ));
         if (all.size())
         {
@@ -335,7 +363,7 @@ Foam::swimOversetStencil::bodySurfaces
         }
         samples[zonei] = ListListOps::combine<pointField>
         (
-            samp[zonei], accessOp<pointField>()
+            samp, accessOp<pointField>()
         );
     }
     return surfaces;
@@ -1873,6 +1901,7 @@ Foam::swimOversetStencil::swimOversetStencil
 
     readZones();
     findBodyPatches();
+    findBodyFaces();
     findOversetPatches();
     trees_.setSize(nZones_);
     boxQueries_.setSize(nZones_);

@@ -124,6 +124,7 @@ SourceFiles
 #include "treeDataCell.H"
 #include "wordRes.H"
 #include "Map.H"
+#include "edgeList.H"
 #include "globalIndex.H"
 #include "bitSet.H"
 #include "PstreamBuffers.H"
@@ -184,6 +185,18 @@ private:
 
             //- Overset patches (acceptor seeds)
             labelList oversetPatches_;
+
+            //- Per zone: its body's local faces and the sources of its
+            //  surface samples (each face's centre, its points and edge
+            //  midpoints, each point and edge once per processor)
+            struct bodyTopology
+            {
+                labelList faces;
+                labelList points;
+                edgeList edges;
+                label nTriangles = 0;
+            };
+            List<bodyTopology> bodies_;
 
 
         // Search state
@@ -299,6 +312,9 @@ private:
 
         void readZones();
         void findBodyPatches();
+
+        //- Sets bodies_ from the body patches
+        void findBodyFaces();
         void findOversetPatches();
 
         //- Body surfaces of every zone (gathered from all processors) and
