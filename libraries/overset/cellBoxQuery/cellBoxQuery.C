@@ -13,8 +13,28 @@ Foam::cellBoxQuery::cellBoxQuery(const indexedOctree<treeDataCell>& tree)
 :
     tree_(tree),
     stamp_(tree.shapes().size(), -1),
-    query_(-1)
+    query_(-1),
+    leaf_(-1)
 {}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+bool Foam::cellBoxQuery::inside
+(
+    const treeBoundBox& bb,
+    const treeBoundBox& box
+)
+{
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (bb.min()[d] < box.min()[d] || bb.max()[d] > box.max()[d])
+        {
+            return false;
+        }
+    }
+    return true;
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -40,6 +60,18 @@ void Foam::cellBoxQuery::find
 
     const treeDataCell& shapes = tree_.shapes();
     const labelList& cellLabels = shapes.cellLabels();
+    if (leaf_ >= 0 && inside(bb, leafBb_))
+    {
+        // Each cell is in a leaf once
+        for (const label shapei : tree_.contents()[leaf_])
+        {
+            if (shapes.overlaps(shapei, bb))
+            {
+                cells.append(cellLabels[shapei]);
+            }
+        }
+        return;
+    }
     stack_.clear();
     stack_.append(0);
     while (stack_.size())
@@ -56,13 +88,20 @@ void Foam::cellBoxQuery::find
                     stack_.append(nodei);
                 }
             }
-            else if
-            (
-                tree::isContent(sub)
-             && nod.bb_.subBbox(octant).overlaps(bb)
-            )
+            else if (tree::isContent(sub))
             {
-                for (const label shapei : tree_.contents()[tree::getContent(sub)])
+                const treeBoundBox subBb(nod.bb_.subBbox(octant));
+                if (!subBb.overlaps(bb))
+                {
+                    continue;
+                }
+                const label contenti = tree::getContent(sub);
+                if (inside(bb, subBb))
+                {
+                    leaf_ = contenti;
+                    leafBb_ = subBb;
+                }
+                for (const label shapei : tree_.contents()[contenti])
                 {
                     if (stamp_[shapei] != query_ && shapes.overlaps(shapei, bb))
                     {

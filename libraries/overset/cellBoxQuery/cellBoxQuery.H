@@ -17,7 +17,10 @@ Description
     of a body's surface, thousands per update. Here the leaves that meet
     the box are visited from the tree's nodes, and a cell in several leaves
     is reported once through a stamp per cell that is kept between queries
-    (no allocation per query).
+    (no allocation per query). A box inside the leaf that held the last
+    query's box is answered from that leaf alone (the tree put every cell
+    whose box meets the leaf's in it): neighbouring samples of a surface
+    skip the descent.
 
     Used by swimOversetStencil (see doc/overset.md).
 
@@ -53,6 +56,17 @@ class cellBoxQuery
 
         //- Nodes still to visit (kept between queries)
         mutable DynamicList<label> stack_;
+
+        //- The last leaf that held a whole query box (-1: none), and its
+        //  box: a box inside it meets the cells of that leaf only
+        mutable label leaf_;
+        mutable treeBoundBox leafBb_;
+
+
+    // Private Member Functions
+
+        //- Is bb inside box (boundaries included)?
+        static bool inside(const treeBoundBox& bb, const treeBoundBox& box);
 
 
 public:
