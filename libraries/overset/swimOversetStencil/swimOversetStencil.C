@@ -318,11 +318,8 @@ Foam::swimOversetStencil::bodySurfaces
     forAll(bodies_, zonei)
     {
         const bodyTopology& body = bodies_[zonei];
-        List<pointField> tris(Pstream::nProcs()), samp(Pstream::nProcs());
-        pointField& tri = tris[Pstream::myProcNo()];
-        pointField& sample = samp[Pstream::myProcNo()];
-        tri.setSize(3*body.nTriangles);
-        sample.setSize
+        pointField tri(3*body.nTriangles);
+        pointField sample
         (
             body.faces.size() + body.points.size() + body.edges.size()
         );
@@ -348,25 +345,24 @@ Foam::swimOversetStencil::bodySurfaces
         {
             sample[s++] = 0.5*(points[e.first()] + points[e.second()]);
         }
-        Pstream::gatherList(tris);
-        Pstream::scatterList(tris);
-        Pstream::gatherList(samp);
-        Pstream::scatterList(samp);
-
-        const pointField all(ListListOps::combine<pointField>
-        (
-            tris, accessOp<pointField>()
-        ));
+        const pointField all(gathered(tri));
         if (all.size())
         {
             surfaces.set(zonei, new closedSurfaceInside(all, emptyDir_));
         }
-        samples[zonei] = ListListOps::combine<pointField>
-        (
-            samp, accessOp<pointField>()
-        );
+        samples[zonei] = gathered(sample);
     }
     return surfaces;
+}
+
+
+Foam::pointField Foam::swimOversetStencil::gathered(const pointField& local)
+{
+    List<pointField> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = local;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    return ListListOps::combine<pointField>(all, accessOp<pointField>());
 }
 
 
@@ -1702,6 +1698,11 @@ void Foam::swimOversetStencil::calculate()
         acceptors = markAcceptors(again ? &kept : nullptr);
         stats.layers += stats.lap();
         endProfiling(layers);
+        if (checkSearch_ && !again)
+        {
+            checkSearch(cutTypes);
+            stats.lap();
+        }
 
         // Every processor searches every acceptor (few) in its zones
         addProfiling(donors, "swimOverset::donors");
@@ -1762,6 +1763,340 @@ void Foam::swimOversetStencil::calculate()
 }
 
 
+Foam::labelList Foam::swimOversetStencil::bruteSurfaceCells
+(
+    const List<pointField>& samples,
+    const pointField& points,
+    const scalarList& zoneMove,
+    const scalar grow
+) const
+{
+    // Every cell's box at the current points (as the octrees hold them)
+    // against every sample's box; the samples sorted by x only to skip
+    // those that cannot meet a cell's box
+    const bool current = &points == &mesh_.points();
+    const vector d = vector::uniform(grow);
+    labelList count(mesh_.nCells(), Zero);
+    forAll(samples, bodyZone)
+    {
+        const pointField& pts = samples[bodyZone];
+        labelList order(identity(pts.size()));
+        std::sort
+        (
+            order.begin(), order.end(),
+            [&](label a, label b) { return pts[a].x() < pts[b].x(); }
+        );
+        scalarList xs(pts.size());
+        forAll(order, i)
+        {
+            xs[i] = pts[order[i]].x();
+        }
+        forAll(zoneCells_, zonei)
+        {
+            if (zonei == bodyZone)
+            {
+                continue;
+            }
+            for (const label celli : zoneCells_[zonei])
+            {
+                const boundBox cellBb
+                (
+                    mesh_.points(), mesh_.cellPoints()[celli], false
+                );
+                const treeBoundBox cellBox(cellBb);
+                const auto first = std::lower_bound
+                (
+                    xs.begin(), xs.end(), cellBb.min().x() - 2*grow
+                );
+                for
+                (
+                    label i = label(first - xs.begin());
+                    i < xs.size() && xs[i] <= cellBb.max().x() + 2*grow;
+                    ++i
+                )
+                {
+                    const point& p = pts[order[i]];
+                    if
+                    (
+                        cellBox.overlaps(treeBoundBox(boundBox(p - d, p + d)))
+                     && (
+                            current || zoneMove[zonei] == 0
+                          ? contains(celli, p)
+                          : containsAt(celli, p, points)
+                        )
+                    )
+                    {
+                        ++count[celli];
+                    }
+                }
+            }
+        }
+    }
+    return count;
+}
+
+
+void Foam::swimOversetStencil::checkSearch(const labelList& cutTypes)
+{
+    const faceList& faces = mesh_.faces();
+    const labelList& zoneID = this->zoneID();
+    const pointField& C = mesh_.cellCentres();
+
+    // The samples and triangles of every body face straight from the
+    // patches (each point and edge of every face, shared ones repeated)
+    auto fromPatches = [&]
+    (
+        const pointField& pts,
+        List<pointField>& samples,
+        PtrList<closedSurfaceInside>& surfaces
+    )
+    {
+        const bool current = &pts == &mesh_.points();
+        List<DynamicList<point>> s(nZones_), t(nZones_);
+        forAll(bodyPatches_, i)
+        {
+            const polyPatch& pp = mesh_.boundaryMesh()[bodyPatches_[i]];
+            const label zonei = bodyPatchZone_[i];
+            forAll(pp, facei)
+            {
+                if (zoneID[pp.faceCells()[facei]] != zonei)
+                {
+                    continue;
+                }
+                const face& f = faces[pp.start() + facei];
+                const point c =
+                    current ? pp.faceCentres()[facei] : f.centre(pts);
+                s[zonei].append(c);
+                forAll(f, k)
+                {
+                    const point& a = pts[f[k]];
+                    const point& b = pts[f.nextLabel(k)];
+                    s[zonei].append(a);
+                    s[zonei].append(0.5*(a + b));
+                    t[zonei].append(a);
+                    t[zonei].append(b);
+                    t[zonei].append(c);
+                }
+            }
+        }
+        samples.setSize(nZones_);
+        surfaces.setSize(nZones_);
+        forAll(s, zonei)
+        {
+            samples[zonei] = gathered(pointField(std::move(s[zonei])));
+            const pointField tri(gathered(pointField(std::move(t[zonei]))));
+            if (tri.size())
+            {
+                surfaces.set(zonei, new closedSurfaceInside(tri, emptyDir_));
+            }
+        }
+    };
+
+    // Distinct positions, sorted
+    auto distinct = [](const pointField& pts)
+    {
+        List<point> sorted(pts);
+        std::sort
+        (
+            sorted.begin(), sorted.end(),
+            [](const point& a, const point& b)
+            {
+                return a.x() < b.x() || (a.x() == b.x()
+                 && (a.y() < b.y() || (a.y() == b.y() && a.z() < b.z())));
+            }
+        );
+        DynamicList<point> unique(sorted.size());
+        for (const point& p : sorted)
+        {
+            if (unique.empty() || p != unique.last())
+            {
+                unique.append(p);
+            }
+        }
+        return List<point>(std::move(unique));
+    };
+
+    auto differ = [&]
+    (
+        const std::string& what,
+        const bitSet& fast,
+        const bitSet& ref
+    )
+    {
+        label n = 0, example = -1;
+        for (label celli = 0; celli < mesh_.nCells(); ++celli)
+        {
+            if (fast.test(celli) != ref.test(celli))
+            {
+                ++n;
+                example = celli;
+            }
+        }
+        if (returnReduce(n, sumOp<label>()))
+        {
+            FatalErrorInFunction
+                << "checkSearch: at time " << mesh_.time().timeName()
+                << " the " << what.c_str() << " differ from the brute-force"
+                << " search in " << returnReduce(n, sumOp<label>())
+                << " cells"
+                << (example >= 0 ? ", e.g. cell " : "")
+                << (example >= 0 ? Foam::name(example) : word::null)
+                << exit(FatalError);
+        }
+    };
+
+    const scalar tiny = 1e-9*mesh_.bounds().mag();
+    const pointField* pointSets[2] = {&mesh_.points(), &mesh_.oldPoints()};
+    const bool moved = &mesh_.oldPoints() != &mesh_.points();
+    for (label pass = 0; pass < (moved && refreshUncovered_ ? 2 : 1); ++pass)
+    {
+        const pointField& pts = *pointSets[pass];
+        const std::string when(pass ? "start-of-step " : "");
+        const char* whenText = pass ? "start-of-step " : "";
+
+        // 1. The samples
+        List<pointField> fastSamples, refSamples;
+        const PtrList<closedSurfaceInside> fastSurfaces =
+            bodySurfaces(pts, fastSamples);
+        PtrList<closedSurfaceInside> refSurfaces;
+        fromPatches(pts, refSamples, refSurfaces);
+        forAll(refSamples, zonei)
+        {
+            if (distinct(fastSamples[zonei]) != distinct(refSamples[zonei]))
+            {
+                FatalErrorInFunction
+                    << "checkSearch: at time " << mesh_.time().timeName()
+                    << " the " << whenText << "surface samples of zone " << zonei
+                    << " (" << fastSamples[zonei].size() << ") are not"
+                    << " those of its body faces ("
+                    << distinct(refSamples[zonei]).size() << " distinct)"
+                    << exit(FatalError);
+            }
+        }
+
+        // 2. The cells the samples lie in, and how many distinct samples
+        // each holds (a query that misses one shows even where another
+        // sample finds the cell)
+        const scalarList& move = pass ? old_.zoneMove : scalarList();
+        const scalar grow = (pass ? max(move) : 0) + tiny;
+        forAll(refSamples, zonei)
+        {
+            fastSamples[zonei] = pointField(distinct(fastSamples[zonei]));
+            refSamples[zonei] = pointField(distinct(refSamples[zonei]));
+        }
+        const labelList refCount
+        (
+            bruteSurfaceCells(refSamples, pts, move, grow)
+        );
+        labelList fastCount(mesh_.nCells(), Zero);
+        for (const label celli : surfaceCells(fastSamples, pts, move))
+        {
+            ++fastCount[celli];
+        }
+        bitSet refCells(mesh_.nCells()), sameCount(mesh_.nCells()), all;
+        forAll(refCount, celli)
+        {
+            refCells.set(celli, refCount[celli] > 0);
+            sameCount.set(celli, refCount[celli] == fastCount[celli]);
+        }
+        all.resize(mesh_.nCells(), true);
+        differ
+        (
+            when + "samples found in the cells", sameCount, all
+        );
+
+        if (pass == 0)
+        {
+            // 3. The holes cutHoles gave: centres inside a body, then the
+            // cells holding a sample
+            bitSet fastHoles(mesh_.nCells()), refHoles(mesh_.nCells());
+            forAll(cutTypes, celli)
+            {
+                fastHoles.set(celli, cutTypes[celli] == HOLE);
+                bool hole = false;
+                forAll(refSurfaces, bodyZone)
+                {
+                    if (bodyZone == zoneID[celli] || !refSurfaces.set(bodyZone))
+                    {
+                        continue;
+                    }
+                    const closedSurfaceInside& surf = refSurfaces[bodyZone];
+                    const treeBoundBox cellBb
+                    (
+                        boundBox(mesh_.points(), mesh_.cellPoints()[celli], false)
+                    );
+                    hole = hole
+                     || (
+                            cellBb.overlaps(treeBoundBox(surf.bounds()))
+                         && surf.bounds().contains(C[celli])
+                         && surf.inside(C[celli])
+                        );
+                }
+                if
+                (
+                    !hole && refCells.test(celli) && surfaceHoles_
+                 && !surfaceAcceptors_.test(celli)
+                )
+                {
+                    hole = true;
+                }
+                refHoles.set(celli, hole);
+            }
+            differ("holes", fastHoles, refHoles);
+            continue;
+        }
+
+        // 4. The uncovered cells: not holes now, and holding a sample of
+        // the old surface or with the old centre inside an old body
+        const scalar maxMove = max(move);
+        bitSet refUncovered(mesh_.nCells());
+        forAll(cutTypes, celli)
+        {
+            if (cutTypes[celli] == HOLE)
+            {
+                continue;
+            }
+            const label zonei = zoneID[celli];
+            bool was = surfaceHoles_ && refCells.test(celli);
+            const treeBoundBox cellBb
+            (
+                boundBox(mesh_.points(), mesh_.cellPoints()[celli], false)
+            );
+            bool nearOld = false;
+            forAll(refSurfaces, bodyZone)
+            {
+                if (bodyZone == zonei || !refSurfaces.set(bodyZone))
+                {
+                    continue;
+                }
+                boundBox near(refSurfaces[bodyZone].bounds());
+                near.min() -= vector::uniform(maxMove);
+                near.max() += vector::uniform(maxMove);
+                nearOld = nearOld || cellBb.overlaps(treeBoundBox(near));
+            }
+            if (!was && nearOld)
+            {
+                const point c =
+                    move[zonei] > 0
+                  ? cellCentre(celli, mesh_.oldPoints())
+                  : C[celli];
+                forAll(refSurfaces, bodyZone)
+                {
+                    if (bodyZone == zonei || !refSurfaces.set(bodyZone))
+                    {
+                        continue;
+                    }
+                    const closedSurfaceInside& surf = refSurfaces[bodyZone];
+                    was = was || (surf.bounds().contains(c) && surf.inside(c));
+                }
+            }
+            refUncovered.set(celli, was);
+        }
+        differ("uncovered cells", uncovered_, refUncovered);
+    }
+}
+
+
 void Foam::swimOversetStencil::writeStencilFile(const globalIndex& gi) const
 {
     // One file per processor: acceptor cell, then (processor, cell, weight)
@@ -1818,6 +2153,7 @@ Foam::swimOversetStencil::swimOversetStencil
     stopOnOrphans_(dict.getOrDefault<bool>("stopOnOrphans", true)),
     tracking_(dict.getOrDefault<bool>("tracking", true)),
     checkTracking_(dict.getOrDefault<bool>("checkTracking", false)),
+    checkSearch_(dict.getOrDefault<bool>("checkSearch", false)),
     log_(dict.getOrDefault<bool>("log", false)),
     writeStencil_(dict.getOrDefault<bool>("writeStencil", false)),
     weightCalc_

@@ -91,6 +91,11 @@ Usage
         tracking        true;   // start from last update's donors
         checkTracking   false;  // also search from scratch and compare
                                 // (a test: stops on any difference)
+        checkSearch     false;  // also find the surface samples, holes and
+                                // uncovered cells by brute force (every
+                                // cell against every sample of every body
+                                // face) and compare (a test: stops on any
+                                // difference)
         maxCondition    1e8;    // least-squares fallback limits
         maxWeight       3;
         log             false;  // counts and timing split per update, in
@@ -159,6 +164,7 @@ private:
             bool stopOnOrphans_;
             bool tracking_;
             bool checkTracking_;
+            bool checkSearch_;
             bool log_;
             bool writeStencil_;
 
@@ -323,6 +329,27 @@ private:
         (
             const pointField& points,
             List<pointField>& samples
+        ) const;
+
+        //- The local points of every processor, in processor order
+        static pointField gathered(const pointField& local);
+
+        //- checkSearch: the samples of the bodies' faces, the cells they
+        //  pass through, the holes (cutTypes: the cell types cutHoles
+        //  gave) and the uncovered cells, found again from the patches by
+        //  loops over every cell and sample; stops on any difference
+        void checkSearch(const labelList& cutTypes);
+
+        //- checkSearch: per cell of the zones but each body's own, the
+        //  samples whose box grown by grow meets the cell's box (at the
+        //  current points) and that the cell contains (at the points), by
+        //  loops over every cell
+        labelList bruteSurfaceCells
+        (
+            const List<pointField>& samples,
+            const pointField& points,
+            const scalarList& zoneMove,
+            const scalar grow
         ) const;
 
         //- A cell's centre for other points of the mesh (the old ones)
