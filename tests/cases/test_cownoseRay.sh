@@ -7,6 +7,10 @@
 # cownoseRay arc deformation (an independent implementation below) plus the
 # body's surge displacement put it, and 2 ranks reproduce the serial body
 # history (positions and speeds; forces within the overset tolerance).
+# swimOverset's checkSearch is on: every update's surface samples, the cells
+# holding them, the holes and the uncovered cells of the moving fins are
+# found again by loops over every cell and sample (the run stops on any
+# difference), serial and on 2 ranks.
 . "$(dirname "$0")/lib/common.sh"
 tutorial="$SWIM_TOP/tutorials/selfPropelled/cownoseRay"
 steps=4
@@ -34,6 +38,7 @@ setEntry constant/dynamicMeshDict swimmerMotionCoeffs/kinematics/ramp/duration 0
 # swimFoam's stencil writes its donors at the write times (checked below)
 foamDictionary system/fvSchemes -entry oversetInterpolation/writeStencil -add true > /dev/null
 foamDictionary system/fvSchemes -entry oversetInterpolation/log -add true > /dev/null
+foamDictionary system/fvSchemes -entry oversetInterpolation/checkSearch -add true > /dev/null
 # swimOverset's default, which the tutorial leaves for acceptors (its README)
 foamDictionary system/fvSchemes -entry oversetInterpolation/surfaceCells -set hole > /dev/null
 rm -rf "$WORK/cownoseRayParallel"

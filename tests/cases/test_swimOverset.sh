@@ -6,6 +6,10 @@
 # - 50 steps of the moving block with checkTracking: every tracked donor is
 #   compared with a search from scratch (the run stops on any difference),
 #   and the tracking really is used (tracked = acceptors after step 1);
+# - and with checkSearch: every update's surface samples, the cells holding
+#   them (per cell, how many), the holes and the uncovered cells are found
+#   again by loops over every cell and every sample of the foil's faces
+#   (the run stops on any difference), serial and decomposed;
 # - holes only at the foil: the background holes are exactly the background
 #   cells whose centres lie inside the foil's outline (a crossing-number test
 #   of its own) or that contain a sample of the foil's surface (its faces'
@@ -32,7 +36,8 @@ setEntry system/controlDict functions "{}"
 setEntry system/controlDict libs "(overset swimOverset)"
 foamDictionary system/fvSchemes -entry oversetInterpolation -set \
     "{ method swimOverset; log true; writeStencil true; checkTracking true;
-       nLayers 2; refreshUncovered true; surfaceCells hole; }" > /dev/null
+       checkSearch true; nLayers 2; refreshUncovered true;
+       surfaceCells hole; }" > /dev/null
 run foamFormatConvert -constant
 base="$WORK/swimOverset.base"
 rm -rf "$base" && cp -r . "$base"
@@ -51,7 +56,7 @@ ratio = min(r[2]/r[0] for r in rows[1:])
 print(f"smallest tracked share after the first update: {ratio:.3f}")
 assert ratio > 0.9
 PY
-pass "50 moving steps: donors tracked, tracking = search from scratch"
+pass "50 moving steps: donors tracked, tracking = search from scratch, hole search = brute force"
 
 # Holes against independent tests: the crossing number of the cell centres
 # against the foil patch's outline, and the background cells' boxes that
