@@ -42,7 +42,7 @@ bool Foam::cellBoxQuery::inside
 void Foam::cellBoxQuery::find
 (
     const treeBoundBox& bb,
-    DynamicList<label>& cells
+    DynamicList<label>& found
 ) const
 {
     using tree = indexedOctree<treeDataCell>;
@@ -59,7 +59,6 @@ void Foam::cellBoxQuery::find
     ++query_;
 
     const treeDataCell& shapes = tree_.shapes();
-    const labelList& cellLabels = shapes.cellLabels();
     if (leaf_ >= 0 && inside(bb, leafBb_))
     {
         // Each cell is in a leaf once
@@ -67,7 +66,7 @@ void Foam::cellBoxQuery::find
         {
             if (shapes.overlaps(shapei, bb))
             {
-                cells.append(cellLabels[shapei]);
+                found.append(shapei);
             }
         }
         return;
@@ -106,7 +105,7 @@ void Foam::cellBoxQuery::find
                     if (stamp_[shapei] != query_ && shapes.overlaps(shapei, bb))
                     {
                         stamp_[shapei] = query_;
-                        cells.append(cellLabels[shapei]);
+                        found.append(shapei);
                     }
                 }
             }

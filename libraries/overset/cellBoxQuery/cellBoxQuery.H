@@ -9,7 +9,8 @@ Class
 Description
     The cells of an octree of cells (indexedOctree of treeDataCell, cached
     bounding boxes) whose bounding boxes meet a box: the set
-    indexedOctree::findBox gives, in O(depth + cells in the leaves met).
+    indexedOctree::findBox gives (as the octree's shape indices), in
+    O(depth + cells in the leaves met).
 
     indexedOctree::findBox allocates and scans a hash set sized by the
     tree (a hundredth of its cells) for every query, so a query costs
@@ -80,9 +81,10 @@ public:
 
     // Member Functions
 
-        //- Append to cells the mesh cells (treeDataCell's cellLabels) whose
-        //  bounding box meets bb, each once, in no particular order
-        void find(const treeBoundBox& bb, DynamicList<label>& cells) const;
+        //- Append to found the octree's shapes (indices into its
+        //  treeDataCell's cellLabels) whose bounding box meets bb, each
+        //  once, in no particular order
+        void find(const treeBoundBox& bb, DynamicList<label>& found) const;
 };
 
 

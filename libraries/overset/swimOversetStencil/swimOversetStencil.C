@@ -15,6 +15,7 @@
 #include "OFstream.H"
 #include "OSspecific.H"
 #include "edgeHashes.H"
+#include "Tuple2.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -261,6 +262,7 @@ void Foam::swimOversetStencil::findBodyFaces()
     const faceList& faces = mesh_.faces();
     bodies_.setSize(nZones_);
     List<DynamicList<label>> bodyFaces(nZones_), bodyPoints(nZones_);
+    List<DynamicList<label>> pointEnd(nZones_), edgeEnd(nZones_);
     List<DynamicList<edge>> bodyEdges(nZones_);
     List<labelHashSet> seenPoints(nZones_);
     List<edgeHashSet> seenEdges(nZones_);
@@ -289,6 +291,8 @@ void Foam::swimOversetStencil::findBodyFaces()
                     bodyEdges[zonei].append(e);
                 }
             }
+            pointEnd[zonei].append(bodyPoints[zonei].size());
+            edgeEnd[zonei].append(bodyEdges[zonei].size());
         }
     }
     forAll(bodies_, zonei)
@@ -296,6 +300,8 @@ void Foam::swimOversetStencil::findBodyFaces()
         bodies_[zonei].faces.transfer(bodyFaces[zonei]);
         bodies_[zonei].points.transfer(bodyPoints[zonei]);
         bodies_[zonei].edges.transfer(bodyEdges[zonei]);
+        bodies_[zonei].pointEnd.transfer(pointEnd[zonei]);
+        bodies_[zonei].edgeEnd.transfer(edgeEnd[zonei]);
     }
 }
 
@@ -304,7 +310,7 @@ Foam::PtrList<Foam::closedSurfaceInside>
 Foam::swimOversetStencil::bodySurfaces
 (
     const pointField& points,
-    List<pointField>& samples
+    surfaceSamples& samples
 ) const
 {
     const faceList& faces = mesh_.faces();
@@ -314,7 +320,8 @@ Foam::swimOversetStencil::bodySurfaces
     // and the surface's samples: every face's centre, points and edge
     // midpoints, gathered from every processor
     PtrList<closedSurfaceInside> surfaces(nZones_);
-    samples.setSize(nZones_);
+    samples.points.setSize(nZones_);
+    samples.groupEnd.setSize(nZones_);
     forAll(bodies_, zonei)
     {
         const bodyTopology& body = bodies_[zonei];
@@ -323,12 +330,15 @@ Foam::swimOversetStencil::bodySurfaces
         (
             body.faces.size() + body.points.size() + body.edges.size()
         );
-        label t = 0, s = 0;
-        for (const label facei : body.faces)
+        labelList groupEnd(body.faces.size());
+        label t = 0, s = 0, pointi = 0, edgei = 0;
+        forAll(body.faces, i)
         {
-            const face& f = faces[facei];
+            const face& f = faces[body.faces[i]];
             const point c =
-                current ? mesh_.faceCentres()[facei] : f.centre(points);
+                current
+              ? mesh_.faceCentres()[body.faces[i]]
+              : f.centre(points);
             sample[s++] = c;
             forAll(f, k)
             {
@@ -336,21 +346,24 @@ Foam::swimOversetStencil::bodySurfaces
                 tri[t++] = points[f.nextLabel(k)];
                 tri[t++] = c;
             }
-        }
-        for (const label pointi : body.points)
-        {
-            sample[s++] = points[pointi];
-        }
-        for (const edge& e : body.edges)
-        {
-            sample[s++] = 0.5*(points[e.first()] + points[e.second()]);
+            for (; pointi < body.pointEnd[i]; ++pointi)
+            {
+                sample[s++] = points[body.points[pointi]];
+            }
+            for (; edgei < body.edgeEnd[i]; ++edgei)
+            {
+                const edge& e = body.edges[edgei];
+                sample[s++] = 0.5*(points[e.first()] + points[e.second()]);
+            }
+            groupEnd[i] = s;
         }
         const pointField all(gathered(tri));
         if (all.size())
         {
             surfaces.set(zonei, new closedSurfaceInside(all, emptyDir_));
         }
-        samples[zonei] = gathered(sample);
+        samples.points[zonei] = gathered(sample);
+        samples.groupEnd[zonei] = gatheredEnds(groupEnd);
     }
     return surfaces;
 }
@@ -363,6 +376,29 @@ Foam::pointField Foam::swimOversetStencil::gathered(const pointField& local)
     Pstream::gatherList(all);
     Pstream::scatterList(all);
     return ListListOps::combine<pointField>(all, accessOp<pointField>());
+}
+
+
+Foam::labelList Foam::swimOversetStencil::gatheredEnds
+(
+    const labelList& localEnds
+)
+{
+    List<labelList> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = localEnds;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    label shift = 0;
+    for (labelList& ends : all)
+    {
+        const label n = ends.size() ? ends.last() : 0;
+        for (label& end : ends)
+        {
+            end += shift;
+        }
+        shift += n;
+    }
+    return ListListOps::combine<labelList>(all, accessOp<labelList>());
 }
 
 
@@ -382,49 +418,83 @@ void Foam::swimOversetStencil::cellsNear
         {
             continue;
         }
-        tree(zonei);
+        const labelList& zoneCells = tree(zonei).shapes().cellLabels();
+        const label n = cells.size();
         boxQueries_[zonei].find(box, cells);
+        for (label i = n; i < cells.size(); ++i)
+        {
+            cells[i] = zoneCells[cells[i]];
+        }
     }
 }
 
 
 Foam::labelList Foam::swimOversetStencil::surfaceCells
 (
-    const List<pointField>& samples,
+    const surfaceSamples& samples,
     const pointField& points,
-    const scalarList& zoneMove
+    const scalarList& zoneMove,
+    DynamicList<label>* sampleOf
 )
 {
     // Every cell that contains a sample (a sample on a face belongs to
     // the cells on both sides: no choice that the cell order or the
-    // decomposition could change), looked for in each zone's octree
-    // round the sample, grown by the step's largest displacement where
-    // the cells' positions are not the current ones
+    // decomposition could change): of the cells whose box meets the
+    // sample's box (the sample grown by the step's largest displacement
+    // where the cells' positions are not the current ones), those that
+    // contain it. One query in each zone's octree per group of samples
+    // (a body face's), with the box round the group's sample boxes; each
+    // sample then tests the cells found against its own box
     const bool current = &points == &mesh_.points();
     const scalar grow =
         (current ? 0 : max(zoneMove)) + 1e-9*mesh_.bounds().mag();
-    const labelList& zoneID = this->zoneID();
+    const vector d = vector::uniform(grow);
     DynamicList<label> cells, near;
-    forAll(samples, bodyZone)
+    forAll(samples.points, bodyZone)
     {
-        for (const point& p : samples[bodyZone])
+        const pointField& pts = samples.points[bodyZone];
+        label start = 0;
+        for (const label end : samples.groupEnd[bodyZone])
         {
-            const vector d = vector::uniform(grow);
-            const boundBox bb(p - d, p + d);
-            near.clear();
-            cellsNear(bb, bodyZone, near);
-            for (const label celli : near)
+            treeBoundBox groupBox(boundBox::invertedBox);
+            for (label i = start; i < end; ++i)
             {
-                if
-                (
-                    current || zoneMove[zoneID[celli]] == 0
-                  ? contains(celli, p)
-                  : containsAt(celli, p, points)
-                )
+                groupBox.add(pts[i] - d);
+                groupBox.add(pts[i] + d);
+            }
+            for (label zonei = 0; zonei < nZones_; ++zonei)
+            {
+                if (zonei == bodyZone || zoneCells_[zonei].empty())
                 {
-                    cells.append(celli);
+                    continue;
+                }
+                const treeDataCell& shapes = tree(zonei).shapes();
+                near.clear();
+                boxQueries_[zonei].find(groupBox, near);
+                const bool at = !current && zoneMove[zonei] != 0;
+                for (label i = start; i < end; ++i)
+                {
+                    const point& p = pts[i];
+                    const treeBoundBox box(boundBox(p - d, p + d));
+                    for (const label shapei : near)
+                    {
+                        const label celli = shapes.cellLabels()[shapei];
+                        if
+                        (
+                            shapes.overlaps(shapei, box)
+                         && (at ? containsAt(celli, p, points) : contains(celli, p))
+                        )
+                        {
+                            cells.append(celli);
+                            if (sampleOf)
+                            {
+                                sampleOf->append(i);
+                            }
+                        }
+                    }
                 }
             }
+            start = end;
         }
     }
     return labelList(std::move(cells));
@@ -434,7 +504,7 @@ Foam::labelList Foam::swimOversetStencil::surfaceCells
 void Foam::swimOversetStencil::cutHoles
 (
     const PtrList<closedSurfaceInside>& surfaces,
-    const List<pointField>& samples
+    const surfaceSamples& samples
 )
 {
     const pointField& C = mesh_.cellCentres();
@@ -596,7 +666,7 @@ void Foam::swimOversetStencil::refreshUncovered()
     {
         return;
     }
-    List<pointField> oldSamples;
+    surfaceSamples oldSamples;
     old_.surfaces = bodySurfaces(oldPoints, oldSamples);
     // Each zone's largest point displacement in the step: a zone that has
     // not moved has its old cell centres where they are now
@@ -1677,7 +1747,7 @@ void Foam::swimOversetStencil::calculate()
     surfaceAcceptors_.resize(mesh_.nCells());
     addProfiling(holes, "swimOverset::holes");
     {
-        List<pointField> samples;
+        surfaceSamples samples;
         const PtrList<closedSurfaceInside> surfaces =
             bodySurfaces(mesh_.points(), samples);
         cutHoles(surfaces, samples);
@@ -1955,19 +2025,20 @@ void Foam::swimOversetStencil::checkSearch(const labelList& cutTypes)
         const char* whenText = pass ? "start-of-step " : "";
 
         // 1. The samples
-        List<pointField> fastSamples, refSamples;
-        const PtrList<closedSurfaceInside> fastSurfaces =
-            bodySurfaces(pts, fastSamples);
+        surfaceSamples fastSamples;
+        List<pointField> refSamples;
+        bodySurfaces(pts, fastSamples);
         PtrList<closedSurfaceInside> refSurfaces;
         fromPatches(pts, refSamples, refSurfaces);
         forAll(refSamples, zonei)
         {
-            if (distinct(fastSamples[zonei]) != distinct(refSamples[zonei]))
+            const pointField& fast = fastSamples.points[zonei];
+            if (distinct(fast) != distinct(refSamples[zonei]))
             {
                 FatalErrorInFunction
                     << "checkSearch: at time " << mesh_.time().timeName()
-                    << " the " << whenText << "surface samples of zone " << zonei
-                    << " (" << fastSamples[zonei].size() << ") are not"
+                    << " the " << whenText << "surface samples of zone "
+                    << zonei << " (" << fast.size() << ") are not"
                     << " those of its body faces ("
                     << distinct(refSamples[zonei]).size() << " distinct)"
                     << exit(FatalError);
@@ -1981,17 +2052,54 @@ void Foam::swimOversetStencil::checkSearch(const labelList& cutTypes)
         const scalar grow = (pass ? max(move) : 0) + tiny;
         forAll(refSamples, zonei)
         {
-            fastSamples[zonei] = pointField(distinct(fastSamples[zonei]));
             refSamples[zonei] = pointField(distinct(refSamples[zonei]));
         }
         const labelList refCount
         (
             bruteSurfaceCells(refSamples, pts, move, grow)
         );
+        // The fast search body by body: each (sample position, cell) once
+        // (a point or edge on a processor boundary is a sample of each)
         labelList fastCount(mesh_.nCells(), Zero);
-        for (const label celli : surfaceCells(fastSamples, pts, move))
+        forAll(fastSamples.points, bodyZone)
         {
-            ++fastCount[celli];
+            surfaceSamples one;
+            one.points.setSize(nZones_);
+            one.groupEnd.setSize(nZones_);
+            one.points[bodyZone] = fastSamples.points[bodyZone];
+            one.groupEnd[bodyZone] = fastSamples.groupEnd[bodyZone];
+            DynamicList<label> sampleOf;
+            const labelList hits(surfaceCells(one, pts, move, &sampleOf));
+            List<Tuple2<label, point>> pairs(hits.size());
+            forAll(hits, k)
+            {
+                pairs[k] = Tuple2<label, point>
+                (
+                    hits[k], one.points[bodyZone][sampleOf[k]]
+                );
+            }
+            std::sort
+            (
+                pairs.begin(), pairs.end(),
+                [](const Tuple2<label, point>& a, const Tuple2<label, point>& b)
+                {
+                    if (a.first() != b.first())
+                    {
+                        return a.first() < b.first();
+                    }
+                    const point& p = a.second();
+                    const point& q = b.second();
+                    return p.x() < q.x() || (p.x() == q.x()
+                     && (p.y() < q.y() || (p.y() == q.y() && p.z() < q.z())));
+                }
+            );
+            forAll(pairs, k)
+            {
+                if (k == 0 || pairs[k] != pairs[k - 1])
+                {
+                    ++fastCount[pairs[k].first()];
+                }
+            }
         }
         bitSet refCells(mesh_.nCells()), sameCount(mesh_.nCells()), all;
         forAll(refCount, celli)

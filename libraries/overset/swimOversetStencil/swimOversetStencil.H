@@ -193,13 +193,18 @@ private:
             labelList oversetPatches_;
 
             //- Per zone: its body's local faces and the sources of its
-            //  surface samples (each face's centre, its points and edge
-            //  midpoints, each point and edge once per processor)
+            //  surface samples (each face's centre, and the points and
+            //  edges first met at that face: each point and edge once per
+            //  processor), grouped by face
             struct bodyTopology
             {
                 labelList faces;
                 labelList points;
                 edgeList edges;
+
+                //- Per face: the end of its points and of its edges
+                labelList pointEnd;
+                labelList edgeEnd;
                 label nTriangles = 0;
             };
             List<bodyTopology> bodies_;
@@ -258,6 +263,18 @@ private:
 
 
     // Private classes (data passed between the phases of an update)
+
+        //- Each zone's surface samples, gathered from every processor, in
+        //  groups of one body face each (its centre, and the points and
+        //  edge midpoints first met at it)
+        struct surfaceSamples
+        {
+            //- Per zone: the samples
+            List<pointField> points;
+
+            //- Per zone: the end of each group in points
+            List<labelList> groupEnd;
+        };
 
         //- Every processor's acceptors, the same on every processor
         struct acceptorLists
@@ -328,11 +345,15 @@ private:
         PtrList<closedSurfaceInside> bodySurfaces
         (
             const pointField& points,
-            List<pointField>& samples
+            surfaceSamples& samples
         ) const;
 
         //- The local points of every processor, in processor order
         static pointField gathered(const pointField& local);
+
+        //- The local group ends of every processor, in processor order
+        //  (shifted by the samples of the processors before)
+        static labelList gatheredEnds(const labelList& localEnds);
 
         //- checkSearch: the samples of the bodies' faces, the cells they
         //  pass through, the holes (cutTypes: the cell types cutHoles
@@ -377,14 +398,15 @@ private:
         );
 
         //- The cells of the zones but a body's own that contain a sample of
-        //  that body's surface (samples per body zone), at the points
+        //  that body's surface, once per sample they contain, at the points
         //  (current or old; zoneMove: each zone's largest displacement in
-        //  the step, for the old points)
+        //  the step, for the old points); sampleOf: the sample of each
         labelList surfaceCells
         (
-            const List<pointField>& samples,
+            const surfaceSamples& samples,
             const pointField& points,
-            const scalarList& zoneMove
+            const scalarList& zoneMove,
+            DynamicList<label>* sampleOf = nullptr
         );
 
         //- Holes: the cells whose centre is inside another zone's body;
@@ -394,7 +416,7 @@ private:
         void cutHoles
         (
             const PtrList<closedSurfaceInside>& surfaces,
-            const List<pointField>& samples
+            const surfaceSamples& samples
         );
 
         //- Does the cell at the points contain p? (contains() for points
