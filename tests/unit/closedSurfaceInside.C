@@ -203,3 +203,69 @@ TEST_CASE("closedSurfaceInside: 2D outline extruded along the empty direction", 
     CHECK(outline.inside(point(0, 0, 0.05)));
     CHECK_FALSE(outline.inside(point(0.55, 0, 0.05)));
 }
+
+
+TEST_CASE("closedSurfaceInside: thin plate seen edge on, finely faceted", "[overset]")
+{
+    // A plate [0,1] x [0,1] x [0,0.01] with its large faces cut into
+    // 40 x 40 squares (6,400 triangles, far more than the bins across its
+    // thickness): the ray grids' bins are square whatever the direction,
+    // and a ray still meets every triangle it crosses
+    const label n = 40;
+    const scalar t = 0.01;
+    DynamicList<point> v;
+    for (label i = 0; i < n; ++i)
+    for (label j = 0; j < n; ++j)
+    {
+        const scalar x0 = scalar(i)/n, x1 = scalar(i + 1)/n;
+        const scalar y0 = scalar(j)/n, y1 = scalar(j + 1)/n;
+        for (const scalar z : {0.0, t})
+        {
+            addTri(v, point(x0, y0, z), point(x1, y0, z), point(x1, y1, z));
+            addTri(v, point(x0, y0, z), point(x1, y1, z), point(x0, y1, z));
+        }
+    }
+    const point c[4] = {point(0,0,0), point(1,0,0), point(1,1,0), point(0,1,0)};
+    for (label k = 0; k < 4; ++k)
+    {
+        const point& a = c[k];
+        const point& b = c[(k + 1) % 4];
+        const vector up(0, 0, t);
+        addTri(v, a, b, b + up);
+        addTri(v, a, b + up, a + up);
+    }
+    const pointField vertices(v);
+    const closedSurfaceInside plate(vertices);
+    const closedSurfaceInside moved{pointField(vertices)};
+    CHECK(plate.size() == 4*n*n + 8);
+
+    Random rnd(7);
+    label wrong = 0, inside = 0, differ = 0;
+    for (label k = 0; k < 20000; ++k)
+    {
+        const point p
+        (
+            1.2*rnd.sample01<scalar>() - 0.1,
+            1.2*rnd.sample01<scalar>() - 0.1,
+            3*t*rnd.sample01<scalar>() - t
+        );
+        const scalar gap = min
+        (
+            min(mag(p.x()), mag(p.x() - 1)),
+            min(min(mag(p.y()), mag(p.y() - 1)), min(mag(p.z()), mag(p.z() - t)))
+        );
+        if (gap < 1e-6)
+        {
+            continue;
+        }
+        const bool in = p.x() > 0 && p.x() < 1 && p.y() > 0 && p.y() < 1
+            && p.z() > 0 && p.z() < t;
+        inside += in;
+        wrong += (plate.inside(p) != in);
+        differ += (plate.classify(p) != moved.classify(p));
+    }
+    INFO("inside " << inside << " wrong " << wrong);
+    CHECK(inside > 1000);
+    CHECK(wrong == 0);
+    CHECK(differ == 0);
+}

@@ -31,26 +31,41 @@ void Foam::closedSurfaceInside::buildGrid(rayGrid& g) const
         lo2 = min(lo2, b[2]); hi2 = max(hi2, b[3]);
     }
 
-    // About one triangle's width per bin
-    const label n = max(label(1), min(label(512), label(std::sqrt(scalar(nTri)))));
-    g.n1 = n;
-    g.n2 = n;
+    // Square bins, one per eight triangles (at most 512 a side): a flat
+    // body seen edge on gets few bins across its thickness, a triangle
+    // meets one or two bins whatever the direction, and a query tests a
+    // few tens of triangles. (A ray can hit only the triangles binned
+    // where it starts, whatever the bins.)
     const scalar pad = tolerance_ + SMALL;
+    const scalar range1 = hi1 - lo1 + 2*pad;
+    const scalar range2 = hi2 - lo2 + 2*pad;
+    const scalar side = std::sqrt(8*range1*range2/nTri);
+    auto bins = [&](const scalar range)
+    {
+        return
+            side > VSMALL
+          ? max(label(1), min(label(512), label(range/side)))
+          : label(1);
+    };
+    g.n1 = bins(range1);
+    g.n2 = bins(range2);
     g.min1 = lo1 - pad;
     g.min2 = lo2 - pad;
-    g.delta1 = (hi1 - lo1 + 2*pad)/n;
-    g.delta2 = (hi2 - lo2 + 2*pad)/n;
+    g.delta1 = range1/g.n1;
+    g.delta2 = range2/g.n2;
 
     auto binRange = [&](const FixedList<scalar, 4>& b, label r[4])
     {
-        r[0] = max(label(0), min(n - 1, label((b[0] - pad - g.min1)/g.delta1)));
-        r[1] = max(label(0), min(n - 1, label((b[1] + pad - g.min1)/g.delta1)));
-        r[2] = max(label(0), min(n - 1, label((b[2] - pad - g.min2)/g.delta2)));
-        r[3] = max(label(0), min(n - 1, label((b[3] + pad - g.min2)/g.delta2)));
+        const label m1 = g.n1 - 1, m2 = g.n2 - 1;
+        r[0] = max(label(0), min(m1, label((b[0] - pad - g.min1)/g.delta1)));
+        r[1] = max(label(0), min(m1, label((b[1] + pad - g.min1)/g.delta1)));
+        r[2] = max(label(0), min(m2, label((b[2] - pad - g.min2)/g.delta2)));
+        r[3] = max(label(0), min(m2, label((b[3] + pad - g.min2)/g.delta2)));
     };
 
     // Two passes: count, then fill (compressed rows)
-    labelList count(n*n, Zero);
+    const label n = g.n2;
+    labelList count(g.n1*g.n2, Zero);
     for (label t = 0; t < nTri; ++t)
     {
         label r[4];
@@ -63,7 +78,7 @@ void Foam::closedSurfaceInside::buildGrid(rayGrid& g) const
             }
         }
     }
-    g.offsets.setSize(n*n + 1);
+    g.offsets.setSize(g.n1*g.n2 + 1);
     g.offsets[0] = 0;
     forAll(count, b)
     {
@@ -153,8 +168,31 @@ Foam::closedSurfaceInside::closedSurfaceInside
 )
 :
     vertices_(triangleVertices),
-    bounds_(triangleVertices, false),
+    bounds_(vertices_, false),
     tolerance_(relTolerance*max(bounds_.mag(), SMALL))
+{
+    buildGrids(emptyDir);
+}
+
+
+Foam::closedSurfaceInside::closedSurfaceInside
+(
+    pointField&& triangleVertices,
+    const label emptyDir,
+    const scalar relTolerance
+)
+:
+    vertices_(std::move(triangleVertices)),
+    bounds_(vertices_, false),
+    tolerance_(relTolerance*max(bounds_.mag(), SMALL))
+{
+    buildGrids(emptyDir);
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::closedSurfaceInside::buildGrids(const label emptyDir)
 {
     // Fixed, mutually skew directions: no mesh is aligned with them
     FixedList<vector, 3> dirs;

@@ -86,6 +86,9 @@ private:
 
         void buildGrid(rayGrid& grid) const;
 
+        //- Sets the ray directions and builds their grids (construction)
+        void buildGrids(const label emptyDir);
+
         //- Crossings of the ray from p; sets onSurface if a crossing is
         //  within the tolerance of p
         label crossings(const rayGrid&, const point& p, bool& onSurface) const;
@@ -101,6 +104,14 @@ public:
         closedSurfaceInside
         (
             const pointField& triangleVertices,
+            const label emptyDir = -1,
+            const scalar relTolerance = 1e-9
+        );
+
+        //- The same, taking over the triangle vertices
+        closedSurfaceInside
+        (
+            pointField&& triangleVertices,
             const label emptyDir = -1,
             const scalar relTolerance = 1e-9
         );

@@ -357,22 +357,29 @@ Foam::swimOversetStencil::bodySurfaces
             }
             groupEnd[i] = s;
         }
-        const pointField all(gathered(tri));
+        pointField all(gathered(std::move(tri)));
         if (all.size())
         {
-            surfaces.set(zonei, new closedSurfaceInside(all, emptyDir_));
+            surfaces.set
+            (
+                zonei, new closedSurfaceInside(std::move(all), emptyDir_)
+            );
         }
-        samples.points[zonei] = gathered(sample);
+        samples.points[zonei] = gathered(std::move(sample));
         samples.groupEnd[zonei] = gatheredEnds(groupEnd);
     }
     return surfaces;
 }
 
 
-Foam::pointField Foam::swimOversetStencil::gathered(const pointField& local)
+Foam::pointField Foam::swimOversetStencil::gathered(pointField&& local)
 {
+    if (!Pstream::parRun())
+    {
+        return std::move(local);
+    }
     List<pointField> all(Pstream::nProcs());
-    all[Pstream::myProcNo()] = local;
+    all[Pstream::myProcNo()].transfer(local);
     Pstream::gatherList(all);
     Pstream::scatterList(all);
     return ListListOps::combine<pointField>(all, accessOp<pointField>());
@@ -1954,10 +1961,13 @@ void Foam::swimOversetStencil::checkSearch(const labelList& cutTypes)
         forAll(s, zonei)
         {
             samples[zonei] = gathered(pointField(std::move(s[zonei])));
-            const pointField tri(gathered(pointField(std::move(t[zonei]))));
+            pointField tri(gathered(pointField(std::move(t[zonei]))));
             if (tri.size())
             {
-                surfaces.set(zonei, new closedSurfaceInside(tri, emptyDir_));
+                surfaces.set
+                (
+                    zonei, new closedSurfaceInside(std::move(tri), emptyDir_)
+                );
             }
         }
     };

@@ -348,8 +348,9 @@ private:
             surfaceSamples& samples
         ) const;
 
-        //- The local points of every processor, in processor order
-        static pointField gathered(const pointField& local);
+        //- The local points of every processor, in processor order (the
+        //  local ones moved in)
+        static pointField gathered(pointField&& local);
 
         //- The local group ends of every processor, in processor order
         //  (shifted by the samples of the processors before)
