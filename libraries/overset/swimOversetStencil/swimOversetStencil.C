@@ -1589,15 +1589,25 @@ Foam::label Foam::swimOversetStencil::assembleWeights
 )
 {
     const pointField& C = mesh_.cellCentres();
-    cellStencil_.setSize(mesh_.nCells());
-    cellInterpolationWeights_.setSize(mesh_.nCells());
-    forAll(cellStencil_, celli)
+    if (cellStencil_.size() != mesh_.nCells())
     {
-        cellStencil_[celli].clear();
-        cellInterpolationWeights_[celli].clear();
+        cellStencil_.clear();
+        cellInterpolationWeights_.clear();
+        cellStencil_.setSize(mesh_.nCells());
+        cellInterpolationWeights_.setSize(mesh_.nCells());
+        cellInterpolationWeight_.setSize(mesh_.nCells());
+        cellInterpolationWeight_ = 0;
     }
-    cellInterpolationWeight_.setSize(mesh_.nCells());
-    cellInterpolationWeight_ = 0;
+    else
+    {
+        // Only the last update's acceptors have a stencil and a weight
+        for (const label celli : interpolationCells_)
+        {
+            cellStencil_[celli].clear();
+            cellInterpolationWeights_[celli].clear();
+            cellInterpolationWeight_[celli] = 0;
+        }
+    }
     label nFallback = 0;
     for (label proci = 0; proci < Pstream::nProcs(); ++proci)
     {
@@ -1624,8 +1634,10 @@ Foam::label Foam::swimOversetStencil::assembleWeights
             cellInterpolationWeight_[celli] = 1;
         }
     }
-    DynamicList<label> interp;
-    forAll(cellTypes_, celli)
+    // The acceptors (in cell order) that are still interpolated (not
+    // orphans made ordinary cells)
+    DynamicList<label> interp(acceptors.size());
+    for (const label celli : acceptors)
     {
         if (cellTypes_[celli] == INTERPOLATED)
         {
