@@ -18,7 +18,8 @@ Description
       closedSurfaceInside) is a hole. Only the cells whose bounding boxes
       meet the body's (a box query in each zone's octree) are tested. The
       other cells that contain a sample of the body's surface (its faces'
-      points, edge midpoints and centres) are holes too (surfaceCells hole,
+      points, edge midpoints and centres; one box query per body face for
+      its samples, cellBoxQuery) are holes too (surfaceCells hole,
       the default; acceptors with surfaceCells acceptor), but those within
       nLayers cells of an acceptor that finds no solved donor (where a thin
       part of a body reaches to its block's fringe, the two fringes would
