@@ -144,23 +144,18 @@ void Foam::swimOversetStencil::readZones()
             << exit(FatalIOError);
     }
 
-    // Points of each zone (a point belongs to one zone: zones share none)
+    // Points of each zone (a point belongs to one zone: zones share none),
+    // in increasing order: the scans over them every update read the
+    // points in memory order
     zonePoints_.setSize(nZones_);
     forAll(zoneCells_, zonei)
     {
-        DynamicList<label> pts;
         bitSet seen(mesh_.nPoints());
         for (const label celli : zoneCells_[zonei])
         {
-            for (const label pointi : mesh_.cellPoints()[celli])
-            {
-                if (seen.set(pointi))
-                {
-                    pts.append(pointi);
-                }
-            }
+            seen.set(mesh_.cellPoints()[celli]);
         }
-        zonePoints_[zonei].transfer(pts);
+        zonePoints_[zonei] = seen.toc();
     }
 }
 
