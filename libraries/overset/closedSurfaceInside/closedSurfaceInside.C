@@ -32,10 +32,9 @@ void Foam::closedSurfaceInside::buildGrid(rayGrid& g) const
     }
 
     // Square bins, one per eight triangles (at most 512 a side): a flat
-    // body seen edge on gets few bins across its thickness, a triangle
-    // meets one or two bins whatever the direction, and a query tests a
-    // few tens of triangles. (A ray can hit only the triangles binned
-    // where it starts, whatever the bins.)
+    // body seen edge on gets few bins across its thickness, and a triangle
+    // meets a few bins whatever the direction. (A ray can hit only the
+    // triangles binned where it starts, whatever the bins.)
     const scalar pad = tolerance_ + SMALL;
     const scalar range1 = hi1 - lo1 + 2*pad;
     const scalar range2 = hi2 - lo2 + 2*pad;
@@ -158,40 +157,6 @@ Foam::label Foam::closedSurfaceInside::crossings
 }
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::closedSurfaceInside::closedSurfaceInside
-(
-    const pointField& triangleVertices,
-    const label emptyDir,
-    const scalar relTolerance
-)
-:
-    vertices_(triangleVertices),
-    bounds_(vertices_, false),
-    tolerance_(relTolerance*max(bounds_.mag(), SMALL))
-{
-    buildGrids(emptyDir);
-}
-
-
-Foam::closedSurfaceInside::closedSurfaceInside
-(
-    pointField&& triangleVertices,
-    const label emptyDir,
-    const scalar relTolerance
-)
-:
-    vertices_(std::move(triangleVertices)),
-    bounds_(vertices_, false),
-    tolerance_(relTolerance*max(bounds_.mag(), SMALL))
-{
-    buildGrids(emptyDir);
-}
-
-
-// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
-
 void Foam::closedSurfaceInside::buildGrids(const label emptyDir)
 {
     // Fixed, mutually skew directions: no mesh is aligned with them
@@ -236,6 +201,38 @@ void Foam::closedSurfaceInside::buildGrids(const label emptyDir)
             g.offsets.setSize(2, Zero);
         }
     }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::closedSurfaceInside::closedSurfaceInside
+(
+    const pointField& triangleVertices,
+    const label emptyDir,
+    const scalar relTolerance
+)
+:
+    vertices_(triangleVertices),
+    bounds_(vertices_, false),
+    tolerance_(relTolerance*max(bounds_.mag(), SMALL))
+{
+    buildGrids(emptyDir);
+}
+
+
+Foam::closedSurfaceInside::closedSurfaceInside
+(
+    pointField&& triangleVertices,
+    const label emptyDir,
+    const scalar relTolerance
+)
+:
+    vertices_(std::move(triangleVertices)),
+    bounds_(vertices_, false),
+    tolerance_(relTolerance*max(bounds_.mag(), SMALL))
+{
+    buildGrids(emptyDir);
 }
 
 
