@@ -15,6 +15,7 @@
 #include "OFstream.H"
 #include "OSspecific.H"
 #include "edgeHashes.H"
+#include "Tuple2.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -143,23 +144,18 @@ void Foam::swimOversetStencil::readZones()
             << exit(FatalIOError);
     }
 
-    // Points of each zone (a point belongs to one zone: zones share none)
+    // Points of each zone (a point belongs to one zone: zones share none),
+    // in increasing order: the scans over them every update read the
+    // points in memory order
     zonePoints_.setSize(nZones_);
     forAll(zoneCells_, zonei)
     {
-        DynamicList<label> pts;
         bitSet seen(mesh_.nPoints());
         for (const label celli : zoneCells_[zonei])
         {
-            for (const label pointi : mesh_.cellPoints()[celli])
-            {
-                if (seen.set(pointi))
-                {
-                    pts.append(pointi);
-                }
-            }
+            seen.set(mesh_.cellPoints()[celli]);
         }
-        zonePoints_[zonei].transfer(pts);
+        zonePoints_[zonei] = seen.toc();
     }
 }
 
@@ -254,34 +250,21 @@ void Foam::swimOversetStencil::findOversetPatches()
 }
 
 
-Foam::PtrList<Foam::closedSurfaceInside>
-Foam::swimOversetStencil::bodySurfaces
-(
-    const pointField& points,
-    List<pointField>& samples
-) const
+void Foam::swimOversetStencil::findBodyFaces()
 {
+    // The body faces of each zone, and the points and edges of its samples
+    // (each once per processor): the mesh's topology, set once
     const faceList& faces = mesh_.faces();
-    const bool current = &points == &mesh_.points();
-
-    // Triangles (fan round the face centre) of the local faces per zone,
-    // and the surface's samples: every face's points, edge midpoints and
-    // centre, each point and edge once per processor
-    List<List<pointField>> tris(nZones_), samp(nZones_);
-    forAll(tris, zonei)
-    {
-        tris[zonei].setSize(Pstream::nProcs());
-        samp[zonei].setSize(Pstream::nProcs());
-    }
-    List<DynamicList<point>> local(nZones_), localSamples(nZones_);
+    bodies_.setSize(nZones_);
+    List<DynamicList<label>> bodyFaces(nZones_), bodyPoints(nZones_);
+    List<DynamicList<label>> pointEnd(nZones_), edgeEnd(nZones_);
+    List<DynamicList<edge>> bodyEdges(nZones_);
     List<labelHashSet> seenPoints(nZones_);
     List<edgeHashSet> seenEdges(nZones_);
     forAll(bodyPatches_, i)
     {
         const polyPatch& pp = mesh_.boundaryMesh()[bodyPatches_[i]];
         const label zonei = bodyPatchZone_[i];
-        DynamicList<point>& tri = local[zonei];
-        DynamicList<point>& sample = localSamples[zonei];
         forAll(pp, facei)
         {
             if (zoneID()[pp.faceCells()[facei]] != zonei)
@@ -289,68 +272,147 @@ Foam::swimOversetStencil::bodySurfaces
                 continue;
             }
             const face& f = faces[pp.start() + facei];
-            const point c =
-                current ? pp.faceCentres()[facei] : f.centre(points);
-            sample.append(c);
+            bodyFaces[zonei].append(pp.start() + facei);
+            bodies_[zonei].nTriangles += f.size();
             forAll(f, k)
             {
-                tri.append(points[f[k]]);
-                tri.append(points[f.nextLabel(k)]);
-                tri.append(c);
                 if (seenPoints[zonei].insert(f[k]))
                 {
-                    sample.append(points[f[k]]);
+                    bodyPoints[zonei].append(f[k]);
                 }
-                if (seenEdges[zonei].insert(edge(f[k], f.nextLabel(k))))
+                const edge e(f[k], f.nextLabel(k));
+                if (seenEdges[zonei].insert(e))
                 {
-                    sample.append
-                    (
-                        0.5*(points[f[k]] + points[f.nextLabel(k)])
-                    );
+                    bodyEdges[zonei].append(e);
                 }
             }
+            pointEnd[zonei].append(bodyPoints[zonei].size());
+            edgeEnd[zonei].append(bodyEdges[zonei].size());
         }
     }
-    forAll(tris, zonei)
+    forAll(bodies_, zonei)
     {
-        tris[zonei][Pstream::myProcNo()] = local[zonei];
-        Pstream::gatherList(tris[zonei]);
-        Pstream::scatterList(tris[zonei]);
-        samp[zonei][Pstream::myProcNo()] = localSamples[zonei];
-        Pstream::gatherList(samp[zonei]);
-        Pstream::scatterList(samp[zonei]);
+        bodies_[zonei].faces.transfer(bodyFaces[zonei]);
+        bodies_[zonei].points.transfer(bodyPoints[zonei]);
+        bodies_[zonei].edges.transfer(bodyEdges[zonei]);
+        bodies_[zonei].pointEnd.transfer(pointEnd[zonei]);
+        bodies_[zonei].edgeEnd.transfer(edgeEnd[zonei]);
     }
+}
 
+
+Foam::PtrList<Foam::closedSurfaceInside>
+Foam::swimOversetStencil::bodySurfaces
+(
+    const pointField& points,
+    surfaceSamples& samples
+) const
+{
+    const faceList& faces = mesh_.faces();
+    const bool current = &points == &mesh_.points();
+
+    // Triangles (fan round the face centre) of the local faces per zone,
+    // and the surface's samples: every face's centre, points and edge
+    // midpoints, gathered from every processor
     PtrList<closedSurfaceInside> surfaces(nZones_);
-    samples.setSize(nZones_);
-    forAll(tris, zonei)
+    samples.points.setSize(nZones_);
+    samples.groupEnd.setSize(nZones_);
+    forAll(bodies_, zonei)
     {
-        const pointField all(ListListOps::combine<pointField>
+        const bodyTopology& body = bodies_[zonei];
+        pointField tri(3*body.nTriangles);
+        pointField sample
         (
-            tris[zonei], accessOp<pointField>()
-        ));
+            body.faces.size() + body.points.size() + body.edges.size()
+        );
+        labelList groupEnd(body.faces.size());
+        label t = 0, s = 0, pointi = 0, edgei = 0;
+        forAll(body.faces, i)
+        {
+            const face& f = faces[body.faces[i]];
+            const point c =
+                current
+              ? mesh_.faceCentres()[body.faces[i]]
+              : f.centre(points);
+            sample[s++] = c;
+            forAll(f, k)
+            {
+                tri[t++] = points[f[k]];
+                tri[t++] = points[f.nextLabel(k)];
+                tri[t++] = c;
+            }
+            for (; pointi < body.pointEnd[i]; ++pointi)
+            {
+                sample[s++] = points[body.points[pointi]];
+            }
+            for (; edgei < body.edgeEnd[i]; ++edgei)
+            {
+                const edge& e = body.edges[edgei];
+                sample[s++] = 0.5*(points[e.first()] + points[e.second()]);
+            }
+            groupEnd[i] = s;
+        }
+        pointField all(gathered(std::move(tri)));
         if (all.size())
         {
-            surfaces.set(zonei, new closedSurfaceInside(all, emptyDir_));
+            surfaces.set
+            (
+                zonei, new closedSurfaceInside(std::move(all), emptyDir_)
+            );
         }
-        samples[zonei] = ListListOps::combine<pointField>
-        (
-            samp[zonei], accessOp<pointField>()
-        );
+        samples.points[zonei] = gathered(std::move(sample));
+        samples.groupEnd[zonei] = gatheredEnds(groupEnd);
     }
     return surfaces;
 }
 
 
-Foam::labelList Foam::swimOversetStencil::cellsNear
+Foam::pointField Foam::swimOversetStencil::gathered(pointField&& local)
+{
+    if (!Pstream::parRun())
+    {
+        return std::move(local);
+    }
+    List<pointField> all(Pstream::nProcs());
+    all[Pstream::myProcNo()].transfer(local);
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    return ListListOps::combine<pointField>(all, accessOp<pointField>());
+}
+
+
+Foam::labelList Foam::swimOversetStencil::gatheredEnds
+(
+    const labelList& localEnds
+)
+{
+    List<labelList> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = localEnds;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
+    label shift = 0;
+    for (labelList& ends : all)
+    {
+        const label n = ends.size() ? ends.last() : 0;
+        for (label& end : ends)
+        {
+            end += shift;
+        }
+        shift += n;
+    }
+    return ListListOps::combine<labelList>(all, accessOp<labelList>());
+}
+
+
+void Foam::swimOversetStencil::cellsNear
 (
     const boundBox& bb,
-    const label skipZone
+    const label skipZone,
+    DynamicList<label>& cells
 )
 {
     // Each zone's octree holds its cells' bounding boxes: the cells whose
     // box meets bb, in O(log N + the cells found)
-    DynamicList<label> cells;
     const treeBoundBox box(bb);
     for (label zonei = 0; zonei < nZones_; ++zonei)
     {
@@ -358,52 +420,83 @@ Foam::labelList Foam::swimOversetStencil::cellsNear
         {
             continue;
         }
-        const indexedOctree<treeDataCell>& t = tree(zonei);
-        const labelList& zc = t.shapes().cellLabels();
-        for (const label i : t.findBox(box))
+        const labelList& zoneCells = tree(zonei).shapes().cellLabels();
+        const label n = cells.size();
+        boxQueries_[zonei].find(box, cells);
+        for (label i = n; i < cells.size(); ++i)
         {
-            cells.append(zc[i]);
+            cells[i] = zoneCells[cells[i]];
         }
     }
-    return labelList(std::move(cells));
 }
 
 
 Foam::labelList Foam::swimOversetStencil::surfaceCells
 (
-    const List<pointField>& samples,
+    const surfaceSamples& samples,
     const pointField& points,
-    const scalarList& zoneMove
+    const scalarList& zoneMove,
+    DynamicList<label>* sampleOf
 )
 {
     // Every cell that contains a sample (a sample on a face belongs to
     // the cells on both sides: no choice that the cell order or the
-    // decomposition could change), looked for in each zone's octree
-    // round the sample, grown by the step's largest displacement where
-    // the cells' positions are not the current ones
+    // decomposition could change): of the cells whose box meets the
+    // sample's box (the sample grown by the step's largest displacement
+    // where the cells' positions are not the current ones), those that
+    // contain it. One query in each zone's octree per group of samples
+    // (a body face's), with the box round the group's sample boxes; each
+    // sample then tests the cells found against its own box
     const bool current = &points == &mesh_.points();
     const scalar grow =
         (current ? 0 : max(zoneMove)) + 1e-9*mesh_.bounds().mag();
-    const labelList& zoneID = this->zoneID();
-    DynamicList<label> cells;
-    forAll(samples, bodyZone)
+    const vector d = vector::uniform(grow);
+    DynamicList<label> cells, near;
+    forAll(samples.points, bodyZone)
     {
-        for (const point& p : samples[bodyZone])
+        const pointField& pts = samples.points[bodyZone];
+        label start = 0;
+        for (const label end : samples.groupEnd[bodyZone])
         {
-            const vector d = vector::uniform(grow);
-            const boundBox bb(p - d, p + d);
-            for (const label celli : cellsNear(bb, bodyZone))
+            treeBoundBox groupBox(boundBox::invertedBox);
+            for (label i = start; i < end; ++i)
             {
-                if
-                (
-                    current || zoneMove[zoneID[celli]] == 0
-                  ? contains(celli, p)
-                  : containsAt(celli, p, points)
-                )
+                groupBox.add(pts[i] - d);
+                groupBox.add(pts[i] + d);
+            }
+            for (label zonei = 0; zonei < nZones_; ++zonei)
+            {
+                if (zonei == bodyZone || zoneCells_[zonei].empty())
                 {
-                    cells.append(celli);
+                    continue;
+                }
+                const treeDataCell& shapes = tree(zonei).shapes();
+                near.clear();
+                boxQueries_[zonei].find(groupBox, near);
+                const bool at = !current && zoneMove[zonei] != 0;
+                for (label i = start; i < end; ++i)
+                {
+                    const point& p = pts[i];
+                    const treeBoundBox box(boundBox(p - d, p + d));
+                    for (const label shapei : near)
+                    {
+                        const label celli = shapes.cellLabels()[shapei];
+                        if
+                        (
+                            shapes.overlaps(shapei, box)
+                         && (at ? containsAt(celli, p, points) : contains(celli, p))
+                        )
+                        {
+                            cells.append(celli);
+                            if (sampleOf)
+                            {
+                                sampleOf->append(i);
+                            }
+                        }
+                    }
                 }
             }
+            start = end;
         }
     }
     return labelList(std::move(cells));
@@ -413,7 +506,7 @@ Foam::labelList Foam::swimOversetStencil::surfaceCells
 void Foam::swimOversetStencil::cutHoles
 (
     const PtrList<closedSurfaceInside>& surfaces,
-    const List<pointField>& samples
+    const surfaceSamples& samples
 )
 {
     const pointField& C = mesh_.cellCentres();
@@ -428,7 +521,9 @@ void Foam::swimOversetStencil::cutHoles
         }
         // Only the cells of the other zones near the body get the test
         const closedSurfaceInside& surf = surfaces[bodyZone];
-        for (const label celli : cellsNear(surf.bounds(), bodyZone))
+        DynamicList<label> near;
+        cellsNear(surf.bounds(), bodyZone, near);
+        for (const label celli : near)
         {
             if (surf.bounds().contains(C[celli]) && surf.inside(C[celli]))
             {
@@ -573,7 +668,7 @@ void Foam::swimOversetStencil::refreshUncovered()
     {
         return;
     }
-    List<pointField> oldSamples;
+    surfaceSamples oldSamples;
     old_.surfaces = bodySurfaces(oldPoints, oldSamples);
     // Each zone's largest point displacement in the step: a zone that has
     // not moved has its old cell centres where they are now
@@ -616,7 +711,9 @@ void Foam::swimOversetStencil::refreshUncovered()
         boundBox near(old_.surfaces[bodyZone].bounds());
         near.min() -= vector::uniform(maxMove);
         near.max() += vector::uniform(maxMove);
-        for (const label celli : cellsNear(near, bodyZone))
+        DynamicList<label> cells;
+        cellsNear(near, bodyZone, cells);
+        for (const label celli : cells)
         {
             if
             (
@@ -902,6 +999,7 @@ Foam::swimOversetStencil::tree(const label zonei)
                 treeBoundBox(bb), 8, 10, 6
             )
         );
+        boxQueries_.set(zonei, new cellBoxQuery(trees_[zonei]));
     }
     return trees_[zonei];
 }
@@ -1486,15 +1584,25 @@ Foam::label Foam::swimOversetStencil::assembleWeights
 )
 {
     const pointField& C = mesh_.cellCentres();
-    cellStencil_.setSize(mesh_.nCells());
-    cellInterpolationWeights_.setSize(mesh_.nCells());
-    forAll(cellStencil_, celli)
+    if (cellStencil_.size() != mesh_.nCells())
     {
-        cellStencil_[celli].clear();
-        cellInterpolationWeights_[celli].clear();
+        cellStencil_.clear();
+        cellInterpolationWeights_.clear();
+        cellStencil_.setSize(mesh_.nCells());
+        cellInterpolationWeights_.setSize(mesh_.nCells());
+        cellInterpolationWeight_.setSize(mesh_.nCells());
+        cellInterpolationWeight_ = 0;
     }
-    cellInterpolationWeight_.setSize(mesh_.nCells());
-    cellInterpolationWeight_ = 0;
+    else
+    {
+        // Only the last update's acceptors have a stencil and a weight
+        for (const label celli : interpolationCells_)
+        {
+            cellStencil_[celli].clear();
+            cellInterpolationWeights_[celli].clear();
+            cellInterpolationWeight_[celli] = 0;
+        }
+    }
     label nFallback = 0;
     for (label proci = 0; proci < Pstream::nProcs(); ++proci)
     {
@@ -1521,8 +1629,10 @@ Foam::label Foam::swimOversetStencil::assembleWeights
             cellInterpolationWeight_[celli] = 1;
         }
     }
-    DynamicList<label> interp;
-    forAll(cellTypes_, celli)
+    // The acceptors (in cell order) that are still interpolated (not
+    // orphans made ordinary cells)
+    DynamicList<label> interp(acceptors.size());
+    for (const label celli : acceptors)
     {
         if (cellTypes_[celli] == INTERPOLATED)
         {
@@ -1651,7 +1761,7 @@ void Foam::swimOversetStencil::calculate()
     surfaceAcceptors_.resize(mesh_.nCells());
     addProfiling(holes, "swimOverset::holes");
     {
-        List<pointField> samples;
+        surfaceSamples samples;
         const PtrList<closedSurfaceInside> surfaces =
             bodySurfaces(mesh_.points(), samples);
         cutHoles(surfaces, samples);
@@ -1672,6 +1782,11 @@ void Foam::swimOversetStencil::calculate()
         acceptors = markAcceptors(again ? &kept : nullptr);
         stats.layers += stats.lap();
         endProfiling(layers);
+        if (checkSearch_ && !again)
+        {
+            checkSearch(cutTypes);
+            stats.lap();
+        }
 
         // Every processor searches every acceptor (few) in its zones
         addProfiling(donors, "swimOverset::donors");
@@ -1732,6 +1847,381 @@ void Foam::swimOversetStencil::calculate()
 }
 
 
+Foam::labelList Foam::swimOversetStencil::bruteSurfaceCells
+(
+    const List<pointField>& samples,
+    const pointField& points,
+    const scalarList& zoneMove,
+    const scalar grow
+) const
+{
+    // Every cell's box at the current points (as the octrees hold them)
+    // against every sample's box; the samples sorted by x only to skip
+    // those that cannot meet a cell's box
+    const bool current = &points == &mesh_.points();
+    const vector d = vector::uniform(grow);
+    labelList count(mesh_.nCells(), Zero);
+    forAll(samples, bodyZone)
+    {
+        const pointField& pts = samples[bodyZone];
+        labelList order(identity(pts.size()));
+        std::sort
+        (
+            order.begin(), order.end(),
+            [&](label a, label b) { return pts[a].x() < pts[b].x(); }
+        );
+        scalarList xs(pts.size());
+        forAll(order, i)
+        {
+            xs[i] = pts[order[i]].x();
+        }
+        forAll(zoneCells_, zonei)
+        {
+            if (zonei == bodyZone)
+            {
+                continue;
+            }
+            for (const label celli : zoneCells_[zonei])
+            {
+                const boundBox cellBb
+                (
+                    mesh_.points(), mesh_.cellPoints()[celli], false
+                );
+                const treeBoundBox cellBox(cellBb);
+                const auto first = std::lower_bound
+                (
+                    xs.begin(), xs.end(), cellBb.min().x() - 2*grow
+                );
+                for
+                (
+                    label i = label(first - xs.begin());
+                    i < xs.size() && xs[i] <= cellBb.max().x() + 2*grow;
+                    ++i
+                )
+                {
+                    const point& p = pts[order[i]];
+                    if
+                    (
+                        cellBox.overlaps(treeBoundBox(boundBox(p - d, p + d)))
+                     && (
+                            current || zoneMove[zonei] == 0
+                          ? contains(celli, p)
+                          : containsAt(celli, p, points)
+                        )
+                    )
+                    {
+                        ++count[celli];
+                    }
+                }
+            }
+        }
+    }
+    return count;
+}
+
+
+void Foam::swimOversetStencil::checkSearch(const labelList& cutTypes)
+{
+    const faceList& faces = mesh_.faces();
+    const labelList& zoneID = this->zoneID();
+    const pointField& C = mesh_.cellCentres();
+
+    // The samples and triangles of every body face straight from the
+    // patches (each point and edge of every face, shared ones repeated)
+    auto fromPatches = [&]
+    (
+        const pointField& pts,
+        List<pointField>& samples,
+        PtrList<closedSurfaceInside>& surfaces
+    )
+    {
+        const bool current = &pts == &mesh_.points();
+        List<DynamicList<point>> s(nZones_), t(nZones_);
+        forAll(bodyPatches_, i)
+        {
+            const polyPatch& pp = mesh_.boundaryMesh()[bodyPatches_[i]];
+            const label zonei = bodyPatchZone_[i];
+            forAll(pp, facei)
+            {
+                if (zoneID[pp.faceCells()[facei]] != zonei)
+                {
+                    continue;
+                }
+                const face& f = faces[pp.start() + facei];
+                const point c =
+                    current ? pp.faceCentres()[facei] : f.centre(pts);
+                s[zonei].append(c);
+                forAll(f, k)
+                {
+                    const point& a = pts[f[k]];
+                    const point& b = pts[f.nextLabel(k)];
+                    s[zonei].append(a);
+                    s[zonei].append(0.5*(a + b));
+                    t[zonei].append(a);
+                    t[zonei].append(b);
+                    t[zonei].append(c);
+                }
+            }
+        }
+        samples.setSize(nZones_);
+        surfaces.setSize(nZones_);
+        forAll(s, zonei)
+        {
+            samples[zonei] = gathered(pointField(std::move(s[zonei])));
+            pointField tri(gathered(pointField(std::move(t[zonei]))));
+            if (tri.size())
+            {
+                surfaces.set
+                (
+                    zonei, new closedSurfaceInside(std::move(tri), emptyDir_)
+                );
+            }
+        }
+    };
+
+    // Distinct positions, sorted
+    auto distinct = [](const pointField& pts)
+    {
+        List<point> sorted(pts);
+        std::sort
+        (
+            sorted.begin(), sorted.end(),
+            [](const point& a, const point& b)
+            {
+                return a.x() < b.x() || (a.x() == b.x()
+                 && (a.y() < b.y() || (a.y() == b.y() && a.z() < b.z())));
+            }
+        );
+        DynamicList<point> unique(sorted.size());
+        for (const point& p : sorted)
+        {
+            if (unique.empty() || p != unique.last())
+            {
+                unique.append(p);
+            }
+        }
+        return List<point>(std::move(unique));
+    };
+
+    auto differ = [&]
+    (
+        const std::string& what,
+        const bitSet& fast,
+        const bitSet& ref
+    )
+    {
+        label n = 0, example = -1;
+        for (label celli = 0; celli < mesh_.nCells(); ++celli)
+        {
+            if (fast.test(celli) != ref.test(celli))
+            {
+                ++n;
+                example = celli;
+            }
+        }
+        if (returnReduce(n, sumOp<label>()))
+        {
+            FatalErrorInFunction
+                << "checkSearch: at time " << mesh_.time().timeName()
+                << " the " << what.c_str() << " differ from the brute-force"
+                << " search in " << returnReduce(n, sumOp<label>())
+                << " cells"
+                << (example >= 0 ? ", e.g. cell " : "")
+                << (example >= 0 ? Foam::name(example) : word::null)
+                << exit(FatalError);
+        }
+    };
+
+    const scalar tiny = 1e-9*mesh_.bounds().mag();
+    const pointField* pointSets[2] = {&mesh_.points(), &mesh_.oldPoints()};
+    const bool moved = &mesh_.oldPoints() != &mesh_.points();
+    for (label pass = 0; pass < (moved && refreshUncovered_ ? 2 : 1); ++pass)
+    {
+        const pointField& pts = *pointSets[pass];
+        const std::string when(pass ? "start-of-step " : "");
+        const char* whenText = pass ? "start-of-step " : "";
+
+        // 1. The samples
+        surfaceSamples fastSamples;
+        List<pointField> refSamples;
+        bodySurfaces(pts, fastSamples);
+        PtrList<closedSurfaceInside> refSurfaces;
+        fromPatches(pts, refSamples, refSurfaces);
+        forAll(refSamples, zonei)
+        {
+            const pointField& fast = fastSamples.points[zonei];
+            if (distinct(fast) != distinct(refSamples[zonei]))
+            {
+                FatalErrorInFunction
+                    << "checkSearch: at time " << mesh_.time().timeName()
+                    << " the " << whenText << "surface samples of zone "
+                    << zonei << " (" << fast.size() << ") are not"
+                    << " those of its body faces ("
+                    << distinct(refSamples[zonei]).size() << " distinct)"
+                    << exit(FatalError);
+            }
+        }
+
+        // 2. The cells the samples lie in, and how many distinct samples
+        // each holds (a query that misses one shows even where another
+        // sample finds the cell)
+        const scalarList& move = pass ? old_.zoneMove : scalarList();
+        const scalar grow = (pass ? max(move) : 0) + tiny;
+        forAll(refSamples, zonei)
+        {
+            refSamples[zonei] = pointField(distinct(refSamples[zonei]));
+        }
+        const labelList refCount
+        (
+            bruteSurfaceCells(refSamples, pts, move, grow)
+        );
+        // The fast search body by body: each (sample position, cell) once
+        // (a point or edge on a processor boundary is a sample of each)
+        labelList fastCount(mesh_.nCells(), Zero);
+        forAll(fastSamples.points, bodyZone)
+        {
+            surfaceSamples one;
+            one.points.setSize(nZones_);
+            one.groupEnd.setSize(nZones_);
+            one.points[bodyZone] = fastSamples.points[bodyZone];
+            one.groupEnd[bodyZone] = fastSamples.groupEnd[bodyZone];
+            DynamicList<label> sampleOf;
+            const labelList hits(surfaceCells(one, pts, move, &sampleOf));
+            List<Tuple2<label, point>> pairs(hits.size());
+            forAll(hits, k)
+            {
+                pairs[k] = Tuple2<label, point>
+                (
+                    hits[k], one.points[bodyZone][sampleOf[k]]
+                );
+            }
+            std::sort
+            (
+                pairs.begin(), pairs.end(),
+                [](const Tuple2<label, point>& a, const Tuple2<label, point>& b)
+                {
+                    if (a.first() != b.first())
+                    {
+                        return a.first() < b.first();
+                    }
+                    const point& p = a.second();
+                    const point& q = b.second();
+                    return p.x() < q.x() || (p.x() == q.x()
+                     && (p.y() < q.y() || (p.y() == q.y() && p.z() < q.z())));
+                }
+            );
+            forAll(pairs, k)
+            {
+                if (k == 0 || pairs[k] != pairs[k - 1])
+                {
+                    ++fastCount[pairs[k].first()];
+                }
+            }
+        }
+        bitSet refCells(mesh_.nCells()), sameCount(mesh_.nCells()), all;
+        forAll(refCount, celli)
+        {
+            refCells.set(celli, refCount[celli] > 0);
+            sameCount.set(celli, refCount[celli] == fastCount[celli]);
+        }
+        all.resize(mesh_.nCells(), true);
+        differ
+        (
+            when + "samples found in the cells", sameCount, all
+        );
+
+        if (pass == 0)
+        {
+            // 3. The holes cutHoles gave: centres inside a body, then the
+            // cells holding a sample
+            bitSet fastHoles(mesh_.nCells()), refHoles(mesh_.nCells());
+            forAll(cutTypes, celli)
+            {
+                fastHoles.set(celli, cutTypes[celli] == HOLE);
+                bool hole = false;
+                forAll(refSurfaces, bodyZone)
+                {
+                    if (bodyZone == zoneID[celli] || !refSurfaces.set(bodyZone))
+                    {
+                        continue;
+                    }
+                    const closedSurfaceInside& surf = refSurfaces[bodyZone];
+                    const treeBoundBox cellBb
+                    (
+                        boundBox(mesh_.points(), mesh_.cellPoints()[celli], false)
+                    );
+                    hole = hole
+                     || (
+                            cellBb.overlaps(treeBoundBox(surf.bounds()))
+                         && surf.bounds().contains(C[celli])
+                         && surf.inside(C[celli])
+                        );
+                }
+                if
+                (
+                    !hole && refCells.test(celli) && surfaceHoles_
+                 && !surfaceAcceptors_.test(celli)
+                )
+                {
+                    hole = true;
+                }
+                refHoles.set(celli, hole);
+            }
+            differ("holes", fastHoles, refHoles);
+            continue;
+        }
+
+        // 4. The uncovered cells: not holes now, and holding a sample of
+        // the old surface or with the old centre inside an old body
+        const scalar maxMove = max(move);
+        bitSet refUncovered(mesh_.nCells());
+        forAll(cutTypes, celli)
+        {
+            if (cutTypes[celli] == HOLE)
+            {
+                continue;
+            }
+            const label zonei = zoneID[celli];
+            bool was = surfaceHoles_ && refCells.test(celli);
+            const treeBoundBox cellBb
+            (
+                boundBox(mesh_.points(), mesh_.cellPoints()[celli], false)
+            );
+            bool nearOld = false;
+            forAll(refSurfaces, bodyZone)
+            {
+                if (bodyZone == zonei || !refSurfaces.set(bodyZone))
+                {
+                    continue;
+                }
+                boundBox near(refSurfaces[bodyZone].bounds());
+                near.min() -= vector::uniform(maxMove);
+                near.max() += vector::uniform(maxMove);
+                nearOld = nearOld || cellBb.overlaps(treeBoundBox(near));
+            }
+            if (!was && nearOld)
+            {
+                const point c =
+                    move[zonei] > 0
+                  ? cellCentre(celli, mesh_.oldPoints())
+                  : C[celli];
+                forAll(refSurfaces, bodyZone)
+                {
+                    if (bodyZone == zonei || !refSurfaces.set(bodyZone))
+                    {
+                        continue;
+                    }
+                    const closedSurfaceInside& surf = refSurfaces[bodyZone];
+                    was = was || (surf.bounds().contains(c) && surf.inside(c));
+                }
+            }
+            refUncovered.set(celli, was);
+        }
+        differ("uncovered cells", uncovered_, refUncovered);
+    }
+}
+
+
 void Foam::swimOversetStencil::writeStencilFile(const globalIndex& gi) const
 {
     // One file per processor: acceptor cell, then (processor, cell, weight)
@@ -1788,6 +2278,7 @@ Foam::swimOversetStencil::swimOversetStencil
     stopOnOrphans_(dict.getOrDefault<bool>("stopOnOrphans", true)),
     tracking_(dict.getOrDefault<bool>("tracking", true)),
     checkTracking_(dict.getOrDefault<bool>("checkTracking", false)),
+    checkSearch_(dict.getOrDefault<bool>("checkSearch", false)),
     log_(dict.getOrDefault<bool>("log", false)),
     writeStencil_(dict.getOrDefault<bool>("writeStencil", false)),
     weightCalc_
@@ -1871,8 +2362,10 @@ Foam::swimOversetStencil::swimOversetStencil
 
     readZones();
     findBodyPatches();
+    findBodyFaces();
     findOversetPatches();
     trees_.setSize(nZones_);
+    boxQueries_.setSize(nZones_);
     treePoints_.setSize(nZones_);
     treeChecked_.setSize(nZones_, false);
     lastDonor_.setSize(nZones_);

@@ -18,7 +18,8 @@ Description
       closedSurfaceInside) is a hole. Only the cells whose bounding boxes
       meet the body's (a box query in each zone's octree) are tested. The
       other cells that contain a sample of the body's surface (its faces'
-      points, edge midpoints and centres) are holes too (surfaceCells hole,
+      points, edge midpoints and centres; one box query per body face for
+      its samples, cellBoxQuery) are holes too (surfaceCells hole,
       the default; acceptors with surfaceCells acceptor), but those within
       nLayers cells of an acceptor that finds no solved donor (where a thin
       part of a body reaches to its block's fringe, the two fringes would
@@ -91,6 +92,11 @@ Usage
         tracking        true;   // start from last update's donors
         checkTracking   false;  // also search from scratch and compare
                                 // (a test: stops on any difference)
+        checkSearch     false;  // also find the surface samples, holes and
+                                // uncovered cells by brute force (every
+                                // cell against every sample of every body
+                                // face) and compare (a test: stops on any
+                                // difference)
         maxCondition    1e8;    // least-squares fallback limits
         maxWeight       3;
         log             false;  // counts and timing split per update, in
@@ -117,12 +123,14 @@ SourceFiles
 #include "cellCellStencil.H"
 #include "checkedDict.H"
 #include "closedSurfaceInside.H"
+#include "cellBoxQuery.H"
 #include "leastSquaresDonorWeights.H"
 #include "donorCandidate.H"
 #include "indexedOctree.H"
 #include "treeDataCell.H"
 #include "wordRes.H"
 #include "Map.H"
+#include "edgeList.H"
 #include "globalIndex.H"
 #include "bitSet.H"
 #include "PstreamBuffers.H"
@@ -157,6 +165,7 @@ private:
             bool stopOnOrphans_;
             bool tracking_;
             bool checkTracking_;
+            bool checkSearch_;
             bool log_;
             bool writeStencil_;
 
@@ -184,12 +193,32 @@ private:
             //- Overset patches (acceptor seeds)
             labelList oversetPatches_;
 
+            //- Per zone: its body's local faces and the sources of its
+            //  surface samples (each face's centre, and the points and
+            //  edges first met at that face: each point and edge once per
+            //  processor), grouped by face
+            struct bodyTopology
+            {
+                labelList faces;
+                labelList points;
+                edgeList edges;
+
+                //- Per face: the end of its points and of its edges
+                labelList pointEnd;
+                labelList edgeEnd;
+                label nTriangles = 0;
+            };
+            List<bodyTopology> bodies_;
+
 
         // Search state
 
             //- Octree of each zone's cells, with the points it was built on
             PtrList<indexedOctree<treeDataCell>> trees_;
             List<pointField> treePoints_;
+
+            //- Box queries in each zone's octree (rebuilt with it)
+            PtrList<cellBoxQuery> boxQueries_;
 
             //- Has this update checked the zone's octree against the points?
             boolList treeChecked_;
@@ -235,6 +264,18 @@ private:
 
 
     // Private classes (data passed between the phases of an update)
+
+        //- Each zone's surface samples, gathered from every processor, in
+        //  groups of one body face each (its centre, and the points and
+        //  edge midpoints first met at it)
+        struct surfaceSamples
+        {
+            //- Per zone: the samples
+            List<pointField> points;
+
+            //- Per zone: the end of each group in points
+            List<labelList> groupEnd;
+        };
 
         //- Every processor's acceptors, the same on every processor
         struct acceptorLists
@@ -295,6 +336,9 @@ private:
 
         void readZones();
         void findBodyPatches();
+
+        //- Sets bodies_ from the body patches
+        void findBodyFaces();
         void findOversetPatches();
 
         //- Body surfaces of every zone (gathered from all processors) and
@@ -302,7 +346,33 @@ private:
         PtrList<closedSurfaceInside> bodySurfaces
         (
             const pointField& points,
-            List<pointField>& samples
+            surfaceSamples& samples
+        ) const;
+
+        //- The local points of every processor, in processor order (the
+        //  local ones moved in)
+        static pointField gathered(pointField&& local);
+
+        //- The local group ends of every processor, in processor order
+        //  (shifted by the samples of the processors before)
+        static labelList gatheredEnds(const labelList& localEnds);
+
+        //- checkSearch: the samples of the bodies' faces, the cells they
+        //  pass through, the holes (cutTypes: the cell types cutHoles
+        //  gave) and the uncovered cells, found again from the patches by
+        //  loops over every cell and sample; stops on any difference
+        void checkSearch(const labelList& cutTypes);
+
+        //- checkSearch: per cell of the zones but each body's own, the
+        //  samples whose box grown by grow meets the cell's box (at the
+        //  current points) and that the cell contains (at the points), by
+        //  loops over every cell
+        labelList bruteSurfaceCells
+        (
+            const List<pointField>& samples,
+            const pointField& points,
+            const scalarList& zoneMove,
+            const scalar grow
         ) const;
 
         //- A cell's centre for other points of the mesh (the old ones)
@@ -321,18 +391,24 @@ private:
         bool wasHole(const label celli) const;
 
         //- The cells of every zone but skipZone whose bounding box meets bb
-        //  (each zone's octree)
-        labelList cellsNear(const boundBox& bb, const label skipZone);
+        //  (each zone's octree), appended to cells
+        void cellsNear
+        (
+            const boundBox& bb,
+            const label skipZone,
+            DynamicList<label>& cells
+        );
 
         //- The cells of the zones but a body's own that contain a sample of
-        //  that body's surface (samples per body zone), at the points
+        //  that body's surface, once per sample they contain, at the points
         //  (current or old; zoneMove: each zone's largest displacement in
-        //  the step, for the old points)
+        //  the step, for the old points); sampleOf: the sample of each
         labelList surfaceCells
         (
-            const List<pointField>& samples,
+            const surfaceSamples& samples,
             const pointField& points,
-            const scalarList& zoneMove
+            const scalarList& zoneMove,
+            DynamicList<label>* sampleOf = nullptr
         );
 
         //- Holes: the cells whose centre is inside another zone's body;
@@ -342,7 +418,7 @@ private:
         void cutHoles
         (
             const PtrList<closedSurfaceInside>& surfaces,
-            const List<pointField>& samples
+            const surfaceSamples& samples
         );
 
         //- Does the cell at the points contain p? (contains() for points
