@@ -8,7 +8,7 @@ Class
 
 Description
     Interface quasi-Newton iteration with an inverse Jacobian from a least
-    squares model (IQN-ILS; Degroote, Bathe and Vierendeels 2009) for the
+    squares model (IQN-ILS; Degroote et al. 2009) for the
     fixed point x = H(x) of a body-flow coupling within one time step: x is
     the body's generalized load guessed for the fluid solve (n components,
     scaled by the caller to be commensurate), H(x) = xTilde the load the
