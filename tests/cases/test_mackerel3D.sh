@@ -146,3 +146,25 @@ print(f"St* = {st:.4f}; at the study's St* = 1.08, Eqs. 12-13: {100*e1:.2f} / {1
       f"(Borazjani & Sotiropoulos 2008 Table 1: 59.3 / 59.5)")
 PY
 pass "sweep summary: St*, the values at St*, Eqs. 12-14, the Table 1 note"
+
+# Allrun -caudalSpan: the body meshed with a 0.1 L fin holds the closed
+# form's volume with that span (not the default 0.2 L's); a span <= 0 is
+# refused naming the keyword
+freshCase "$tutorial" mackerel3DSpan
+./Allclean > /dev/null
+./Allrun -meshOnly -St 0.6 -caudalSpan 0.1 > log.Allrun 2>&1 \
+    || { tail log.Allrun; fail "mesh generation with -caudalSpan 0.1"; }
+"$SWIMFOAM_PYTHON" - <<'PY' || fail "body volume with -caudalSpan 0.1"
+import fishoutline
+V, Vdefault = (fishoutline.volume(1, 0.1, 0.2, 0.8, S, 0.02) for S in (0.1, 0.2))
+print(f"closed form: span 0.1 L {V:.6e} m^3, 0.2 L {Vdefault:.6e} m^3")
+assert Vdefault/V - 1 > 0.01, "the two spans' volumes are too close to tell apart"
+fishoutline.check_case_volumes(V, background=7*1*2, block=1.344*0.32*0.384)
+PY
+pass "-caudalSpan 0.1: the body's volume is the closed form's with that span"
+./Allclean > /dev/null
+if ./Allrun -meshOnly -caudalSpan 0 > log.Allrun.bad 2>&1; then
+    fail "-caudalSpan 0 accepted"
+fi
+grep -q "caudalSpan" log.Allrun.bad log.swimGeometry 2>/dev/null || { tail log.Allrun.bad; fail "-caudalSpan 0: no error naming caudalSpan"; }
+pass "-caudalSpan 0 refused, naming caudalSpan"
