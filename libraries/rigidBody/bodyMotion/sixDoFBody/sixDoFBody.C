@@ -78,7 +78,7 @@ void Foam::bodyMotions::sixDoFBody::relax(const bool relaxed)
         return;
     }
     relaxed_ = relaxed;
-    if (dict_.getOrDefault<scalar>("accelerationRelaxation", 1) != 1)
+    if (accelerationRelaxation_ != 1)
     {
         // The motion re-reads its parameters, restraints and constraints
         // (stateless in v1912), reporting the constraints: not every
@@ -138,7 +138,7 @@ void Foam::bodyMotions::sixDoFBody::startStep
     // The predictor's accelerations, r (F/m, Q0^T tau) + (1 - r) (a, tau)
     // of the last solve: the load it acts with, in the absence of restraints
     // (exactly so for r = 1)
-    const scalar r = dict_.getOrDefault<scalar>("accelerationRelaxation", 1);
+    const scalar r = accelerationRelaxation_;
     guess_ = scaled(force, torque);
     if (r != 1)
     {
@@ -215,6 +215,10 @@ Foam::bodyMotions::sixDoFBody::sixDoFBody
     ),
     iterations_(0),
     residual_(0),
+    accelerationRelaxation_
+    (
+        dict_.getOrDefault<scalar>("accelerationRelaxation", 1)
+    ),
     unrelaxedDict_(dict_),
     relaxed_(true),
     frame_(initialOrientation_),

@@ -154,6 +154,9 @@ private:
         //- The coupling accelerator (quasiNewton; null for relaxation)
         autoPtr<interfaceQuasiNewton> quasiNewton_;
 
+        //- The dictionary's accelerationRelaxation (the predictor's)
+        const scalar accelerationRelaxation_;
+
         //- The body dictionary with accelerationRelaxation 1, for the
         //  quasiNewton iterations
         dictionary unrelaxedDict_;
